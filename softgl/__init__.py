@@ -1,0 +1,19 @@
+"""softgl: OpenGL 1.x (GL, GLU, GLUT) as a software renderer, with PyOpenGL's API.
+
+`softgl` also stands in for PyOpenGL's top-level `OpenGL` package (see softgl.compat),
+so the switches PyOpenGL programs set there live here too.
+"""
+__version__ = "0.1.0"
+
+# PyOpenGL's global switches (OpenGL.ERROR_CHECKING etc.).  ERROR_CHECKING makes every
+# GL call that records an error raise softgl.error.GLError, as PyOpenGL does by default.
+ERROR_CHECKING = True
+ERROR_LOGGING = False
+ERROR_ON_COPY = False
+ARRAY_SIZE_CHECKING = True
+STORE_POINTERS = True
+CONTEXT_CHECKING = False
+FULL_LOGGING = False
+ALLOW_NUMPY_SCALARS = True
+USE_ACCELERATE = False
+FORWARD_COMPATIBLE_ONLY = False
