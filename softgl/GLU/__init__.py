@@ -12,3 +12,6 @@ from softgl.GLU.quadrics import (GLUQuadric, GLUquadric, GLUquadricObj, gluCylin
                                  gluDeleteQuadric, gluDisk, gluNewQuadric, gluPartialDisk,
                                  gluQuadricCallback, gluQuadricDrawStyle, gluQuadricNormals,
                                  gluQuadricOrientation, gluQuadricTexture, gluSphere)
+from softgl.GLU.mipmap import (gluBuild1DMipmapLevels, gluBuild1DMipmaps,  # noqa: F401
+                               gluBuild2DMipmapLevels, gluBuild2DMipmaps, gluBuild3DMipmapLevels,
+                               gluBuild3DMipmaps, gluScaleImage)
