@@ -19,6 +19,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "softgl" / "GLU"
+FLOAT_DEFINE = re.compile(r"^#define\s+(GLU_\w+)\s+([0-9]+\.[0-9]*(?:[eE][-+]?[0-9]+)?)\s*$")
 DEFINE = re.compile(r"^#define\s+((?:GLU|GL)_\w+)\s+(0x[0-9A-Fa-f]+|\d+)(?:u|U)?\s*(?:/\*.*)?$")
 
 # GL tokens that the GLU modules refer to by name.
@@ -72,6 +73,11 @@ def write_constants(include):
              "from softgl.constant import IntConstant as _C", ""]
     for name, value in glu.items():
         lines.append("%s = _C(%r, %d)" % (name, name, value))
+    lines.append("from softgl.constant import FloatConstant as _F")
+    for line in (Path(include) / "glu.h").read_text(errors="replace").splitlines():
+        m = FLOAT_DEFINE.match(line.strip())
+        if m:
+            lines.append("%s = _F(%r, %s)" % (m.group(1), m.group(1), m.group(2)))
     lines.append("")
     (OUT / "constants.py").write_text("\n".join(lines))
     return glu

@@ -15,3 +15,9 @@ from softgl.GLU.quadrics import (GLUQuadric, GLUquadric, GLUquadricObj, gluCylin
 from softgl.GLU.mipmap import (gluBuild1DMipmapLevels, gluBuild1DMipmaps,  # noqa: F401
                                gluBuild2DMipmapLevels, gluBuild2DMipmaps, gluBuild3DMipmapLevels,
                                gluBuild3DMipmaps, gluScaleImage)
+from softgl.GLU.tessellator import (GLUtesselator, GLUtesselatorObj, GLUtriangulatorObj,  # noqa: F401
+                                    gluBeginPolygon, gluDeleteTess, gluEndPolygon,
+                                    gluGetTessProperty, gluNewTess, gluNextContour,
+                                    gluTessBeginContour, gluTessBeginPolygon, gluTessCallback,
+                                    gluTessEndContour, gluTessEndPolygon, gluTessNormal,
+                                    gluTessProperty, gluTessVertex)
