@@ -21,3 +21,9 @@ from softgl.GLU.tessellator import (GLUtesselator, GLUtesselatorObj, GLUtriangul
                                     gluTessBeginContour, gluTessBeginPolygon, gluTessCallback,
                                     gluTessEndContour, gluTessEndPolygon, gluTessNormal,
                                     gluTessProperty, gluTessVertex)
+from softgl.GLU.nurbs import (GLUnurbs, GLUnurbsObj, gluBeginCurve, gluBeginSurface,  # noqa: F401
+                              gluBeginTrim, gluDeleteNurbsRenderer, gluEndCurve, gluEndSurface,
+                              gluEndTrim, gluGetNurbsProperty, gluLoadSamplingMatrices,
+                              gluNewNurbsRenderer, gluNurbsCallback, gluNurbsCallbackData,
+                              gluNurbsCallbackDataEXT, gluNurbsCurve, gluNurbsProperty,
+                              gluNurbsSurface, gluPwlCurve)
