@@ -17,3 +17,16 @@ FULL_LOGGING = False
 ALLOW_NUMPY_SCALARS = True
 USE_ACCELERATE = False
 FORWARD_COMPATIBLE_ONLY = False
+
+
+def offscreen(width, height, double=True, alpha=True, depth=True, stencil=True, accum=False,
+              stereo=False):
+    """Create a GL context of the given size with no window, make it current, return it.
+
+    The headless counterpart of eglCreatePbufferSurface + eglMakeCurrent: every softgl.GL
+    call then draws into this context's framebuffer."""
+    from softgl.engine import context
+    ctx = context.Context(width, height, double=double, stereo=stereo, alpha=alpha,
+                          depth=depth, stencil=stencil, accum=accum)
+    context.make_current(ctx)
+    return ctx

@@ -1,0 +1,126 @@
+"""Primitive assembly (§2.6.1, Table 2.3): vertices in submission order -> primitives.
+
+For n vertices of a glBegin mode this gives the points, line segments or polygons GL
+draws, with the leftover-vertex rules (an incomplete last primitive is ignored), the
+orientation rule of strips (every second triangle of a strip is taken as (i+1, i, i+2) so
+that all have the strip's orientation), and the provoking vertex whose colour flat
+shading uses.  Polygons (quads, quad strips, GL_POLYGON) are kept as polygons: their
+boundary edges and vertices for GL_LINE and GL_POINT polygon modes, and fan triangles
+for filling; facing is decided per polygon.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from softgl.GL import constants as C
+
+POINT_MODES = (C.GL_POINTS,)
+LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
+POLYGON_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
+                 C.GL_QUAD_STRIP, C.GL_POLYGON)
+ALL_MODES = POINT_MODES + LINE_MODES + POLYGON_MODES
+
+
+@dataclass
+class Lines:
+    segments: np.ndarray      # (L, 2) vertex indices
+    provoking: np.ndarray     # (L,) vertex whose colour flat shading uses
+    resets: np.ndarray        # (L,) bool: the line stipple counter restarts here
+
+
+@dataclass
+class Polygons:
+    triangles: np.ndarray     # (T, 3) fan triangles, in the polygon's vertex order
+    polygon: np.ndarray       # (T,) polygon each triangle belongs to
+    provoking: np.ndarray     # (T,) provoking vertex (of its polygon)
+    count: int                # number of polygons
+    edges: np.ndarray         # (E, 2) boundary edges v_i -> v_i+1 of every polygon
+    edge_polygon: np.ndarray  # (E,) polygon of each edge
+    corners: np.ndarray       # (E,) vertex at the start of each boundary edge
+
+
+def _ar(n):
+    return np.arange(n, dtype=np.int64)
+
+
+def points(n):
+    return _ar(n)
+
+
+def lines(mode, n):
+    """Segments of GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP over vertices 0..n-1."""
+    if mode == C.GL_LINES:
+        m = n // 2
+        seg = np.stack([2 * _ar(m), 2 * _ar(m) + 1], axis=1)
+        return Lines(seg, seg[:, 1].copy(), np.ones(m, bool))
+    if n < 2:
+        return Lines(np.zeros((0, 2), np.int64), np.zeros(0, np.int64), np.zeros(0, bool))
+    seg = np.stack([_ar(n - 1), _ar(n - 1) + 1], axis=1)
+    prov = seg[:, 1].copy()
+    if mode == C.GL_LINE_LOOP:
+        seg = np.vstack([seg, [[n - 1, 0]]])
+        prov = np.append(prov, 0)                       # Table 2.3: vertex 1 closes the loop
+    resets = np.zeros(len(seg), bool)
+    resets[0] = True
+    return Lines(seg, prov, resets)
+
+
+def _polygon_loops(mode, n):
+    """Vertex index lists of the polygons (each in boundary order) and provoking vertices."""
+    if mode == C.GL_TRIANGLES:
+        m = n // 3
+        loops = np.stack([3 * _ar(m), 3 * _ar(m) + 1, 3 * _ar(m) + 2], axis=1)
+        return loops, loops[:, 2].copy()
+    if mode == C.GL_TRIANGLE_STRIP:
+        m = max(n - 2, 0)
+        i = _ar(m)
+        odd = (i & 1).astype(bool)
+        a = np.where(odd, i + 1, i)
+        b = np.where(odd, i, i + 1)
+        loops = np.stack([a, b, i + 2], axis=1)
+        return loops, i + 2
+    if mode == C.GL_TRIANGLE_FAN:
+        m = max(n - 2, 0)
+        i = _ar(m)
+        loops = np.stack([np.zeros(m, np.int64), i + 1, i + 2], axis=1)
+        return loops, i + 2
+    if mode == C.GL_QUADS:
+        m = n // 4
+        q = 4 * _ar(m)
+        loops = np.stack([q, q + 1, q + 2, q + 3], axis=1)
+        return loops, q + 3
+    if mode == C.GL_QUAD_STRIP:
+        m = max((n - 2) // 2, 0)
+        q = 2 * _ar(m)
+        loops = np.stack([q, q + 1, q + 3, q + 2], axis=1)
+        return loops, q + 3
+    # GL_POLYGON: one polygon of all vertices (at least 3)
+    if n < 3:
+        return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+    return _ar(n)[None, :], np.zeros(1, np.int64)
+
+
+def polygons(mode, n):
+    loops, prov = _polygon_loops(mode, n)
+    P, k = loops.shape if loops.size else (0, 3)
+    if P == 0:
+        z2 = np.zeros((0, 2), np.int64)
+        z = np.zeros(0, np.int64)
+        return Polygons(np.zeros((0, 3), np.int64), z, z, 0, z2, z, z)
+    # fan triangles (v0, v_j, v_j+1) of each polygon
+    j = _ar(k - 2)
+    tris = np.stack([np.repeat(loops[:, :1], k - 2, axis=1), loops[:, 1 + j], loops[:, 2 + j]],
+                    axis=2).reshape(-1, 3)
+    poly = np.repeat(_ar(P), k - 2)
+    tprov = np.repeat(prov, k - 2)
+    edges = np.stack([loops, np.roll(loops, -1, axis=1)], axis=2).reshape(-1, 2)
+    return Polygons(tris, poly, tprov, P, edges, np.repeat(_ar(P), k), loops.reshape(-1))
+
+
+def assemble(mode, n):
+    """('points', idx) | ('lines', Lines) | ('polygons', Polygons) for n vertices."""
+    if mode == C.GL_POINTS:
+        return "points", points(n)
+    if mode in LINE_MODES:
+        return "lines", lines(mode, n)
+    return "polygons", polygons(mode, n)

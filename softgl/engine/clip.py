@@ -1,0 +1,240 @@
+"""Clipping (§2.12) in homogeneous clip coordinates, and the viewport transformation (§2.11).
+
+The view volume is -w <= x, y, z <= w; glClipPlane adds planes p . (x_e, y_e, z_e, w_e) >= 0
+in eye coordinates.  Polygons are clipped by Sutherland-Hodgman (the course's §3.4 and
+softgl.algorithms use the same plane-by-plane scheme in 2D), line segments
+parametrically, points by their vertex.  New vertices interpolate every attribute
+linearly in clip space, which after the perspective divide is exactly the
+perspective-correct value.  A further plane w >= W_EPSILON keeps vertices at or behind
+the eye from ever reaching the divide.
+
+Primitives entirely inside pass through untouched; only those crossing a plane pay.
+"""
+import numpy as np
+from numba import njit
+
+W_EPSILON = 1e-30
+MAX_PLANES = 7 + 6          # the view volume, the w guard and six client planes
+
+_JIT = dict(cache=True, error_model="numpy", nogil=True)
+
+
+@njit(**_JIT)
+def plane_distances(clip, eye, user_planes):
+    """(n, 7 + P) signed distances; non-finite vertices are outside everything."""
+    n = clip.shape[0]
+    P = user_planes.shape[0]
+    d = np.empty((n, 7 + P), np.float64)
+    for i in range(n):
+        x, y, z, w = clip[i, 0], clip[i, 1], clip[i, 2], clip[i, 3]
+        finite = np.isfinite(x) and np.isfinite(y) and np.isfinite(z) and np.isfinite(w)
+        if not finite:
+            for k in range(7 + P):
+                d[i, k] = -1.0
+            continue
+        d[i, 0] = w + x
+        d[i, 1] = w - x
+        d[i, 2] = w + y
+        d[i, 3] = w - y
+        d[i, 4] = w + z
+        d[i, 5] = w - z
+        d[i, 6] = w - W_EPSILON
+        for k in range(P):
+            d[i, 7 + k] = (user_planes[k, 0] * eye[i, 0] + user_planes[k, 1] * eye[i, 1]
+                           + user_planes[k, 2] * eye[i, 2] + user_planes[k, 3] * eye[i, 3])
+    return d
+
+
+@njit(**_JIT)
+def outcodes(d):
+    n, m = d.shape
+    codes = np.zeros(n, np.int64)
+    for i in range(n):
+        c = 0
+        for k in range(m):
+            if not d[i, k] >= 0.0:
+                c |= 1 << k
+        codes[i] = c
+    return codes
+
+
+@njit(**_JIT)
+def _new_vertex(a, b, t, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, j, two_sided):
+    """Write the vertex a + t (b - a) at new index j (arrays of new vertices)."""
+    N = clip.shape[0]
+    for c in range(4):
+        va = clip[a, c] if a < N else nclip[a - N, c]
+        vb = clip[b, c] if b < N else nclip[b - N, c]
+        nclip[j, c] = va + t * (vb - va)
+        ea = eye[a, c] if a < N else neye[a - N, c]
+        eb = eye[b, c] if b < N else neye[b - N, c]
+        neye[j, c] = ea + t * (eb - ea)
+    for k in range(var.shape[1]):
+        va = var[a, k] if a < N else nvar[a - N, k]
+        vb = var[b, k] if b < N else nvar[b - N, k]
+        nvar[j, k] = va + t * (vb - va)
+    if two_sided:
+        for k in range(back.shape[1]):
+            va = back[a, k] if a < N else nback[a - N, k]
+            vb = back[b, k] if b < N else nback[b - N, k]
+            nback[j, k] = va + t * (vb - va)
+    for k in range(d.shape[1]):
+        va = d[a, k] if a < N else nd[a - N, k]
+        vb = d[b, k] if b < N else nd[b - N, k]
+        nd[j, k] = va + t * (vb - va)
+
+
+@njit(**_JIT)
+def clip_polygons(clip, eye, var, back, two_sided, tris, d, codes):
+    """Clip triangles against every plane of d.
+
+    Returns (tris_out, source, nclip, neye, nvar, nback): output triangles index the
+    original vertices (< N) or the new ones (N + j); source[i] is the input triangle."""
+    N = clip.shape[0]
+    T = tris.shape[0]
+    m = d.shape[1]
+    nclipped = 0
+    keep = 0
+    state = np.zeros(T, np.int8)        # 0 reject, 1 inside, 2 clip
+    for t in range(T):
+        ca, cb, cc = codes[tris[t, 0]], codes[tris[t, 1]], codes[tris[t, 2]]
+        if (ca | cb | cc) == 0:
+            state[t] = 1
+            keep += 1
+        elif (ca & cb & cc) == 0:
+            state[t] = 2
+            nclipped += 1
+    cap_v = nclipped * 2 * m + 1
+    nclip = np.empty((cap_v, 4), np.float64)
+    neye = np.empty((cap_v, 4), np.float64)
+    nvar = np.empty((cap_v, var.shape[1]), np.float32)
+    nback = np.empty((cap_v if two_sided else 1, back.shape[1]), np.float32)
+    nd = np.empty((cap_v, m), np.float64)
+    out = np.empty((keep + nclipped * (m + 1), 3), np.int64)
+    source = np.empty(keep + nclipped * (m + 1), np.int64)
+    poly = np.empty(3 + m + 1, np.int64)
+    tmp = np.empty(3 + m + 1, np.int64)
+    nv = 0
+    no = 0
+    for t in range(T):
+        if state[t] == 0:
+            continue
+        if state[t] == 1:
+            out[no, 0], out[no, 1], out[no, 2] = tris[t, 0], tris[t, 1], tris[t, 2]
+            source[no] = t
+            no += 1
+            continue
+        poly[0], poly[1], poly[2] = tris[t, 0], tris[t, 1], tris[t, 2]
+        count = 3
+        allc = codes[tris[t, 0]] | codes[tris[t, 1]] | codes[tris[t, 2]]
+        for k in range(m):
+            if not (allc >> k) & 1:
+                continue
+            nt = 0
+            for e in range(count):
+                a = poly[e]
+                b = poly[(e + 1) % count]
+                da = d[a, k] if a < N else nd[a - N, k]
+                db = d[b, k] if b < N else nd[b - N, k]
+                ina = da >= 0.0
+                inb = db >= 0.0
+                if ina:
+                    tmp[nt] = a
+                    nt += 1
+                if ina != inb:
+                    # new vertex on the plane; interpolate from the inside end for symmetry
+                    if ina:
+                        tt = da / (da - db)
+                        _new_vertex(a, b, tt, clip, eye, var, back, d, nclip, neye, nvar,
+                                    nback, nd, nv, two_sided)
+                    else:
+                        tt = db / (db - da)
+                        _new_vertex(b, a, tt, clip, eye, var, back, d, nclip, neye, nvar,
+                                    nback, nd, nv, two_sided)
+                    nd[nv, k] = 0.0
+                    tmp[nt] = N + nv
+                    nv += 1
+                    nt += 1
+            count = nt
+            for e in range(count):
+                poly[e] = tmp[e]
+            if count < 3:
+                break
+        for e in range(1, count - 1):
+            out[no, 0], out[no, 1], out[no, 2] = poly[0], poly[e], poly[e + 1]
+            source[no] = t
+            no += 1
+    return out[:no], source[:no], nclip[:nv], neye[:nv], nvar[:nv], nback[:nv if two_sided else 1]
+
+
+@njit(**_JIT)
+def clip_segments(clip, eye, var, back, two_sided, segs, d, codes):
+    """Clip line segments; returns (segs_out, source, nclip, neye, nvar, nback)."""
+    N = clip.shape[0]
+    L = segs.shape[0]
+    m = d.shape[1]
+    cap_v = 2 * L + 1
+    nclip = np.empty((cap_v, 4), np.float64)
+    neye = np.empty((cap_v, 4), np.float64)
+    nvar = np.empty((cap_v, var.shape[1]), np.float32)
+    nback = np.empty((cap_v if two_sided else 1, back.shape[1]), np.float32)
+    nd = np.empty((cap_v, m), np.float64)
+    out = np.empty((L, 2), np.int64)
+    source = np.empty(L, np.int64)
+    nv = 0
+    no = 0
+    for s in range(L):
+        a, b = segs[s, 0], segs[s, 1]
+        ca, cb = codes[a], codes[b]
+        if (ca & cb) != 0:
+            continue
+        if (ca | cb) == 0:
+            out[no, 0], out[no, 1] = a, b
+            source[no] = s
+            no += 1
+            continue
+        t0, t1 = 0.0, 1.0
+        ok = True
+        for k in range(m):
+            da, db = d[a, k], d[b, k]
+            if da < 0.0 and db < 0.0:
+                ok = False
+                break
+            if da < 0.0:
+                t0 = max(t0, da / (da - db))
+            elif db < 0.0:
+                t1 = min(t1, da / (da - db))
+            if not (t0 <= t1):
+                ok = False
+                break
+        if not ok:
+            continue
+        na, nb_ = a, b
+        if t0 > 0.0:
+            _new_vertex(a, b, t0, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, nv,
+                        two_sided)
+            na = N + nv
+            nv += 1
+        if t1 < 1.0:
+            _new_vertex(a, b, t1, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, nv,
+                        two_sided)
+            nb_ = N + nv
+            nv += 1
+        out[no, 0], out[no, 1] = na, nb_
+        source[no] = s
+        no += 1
+    return out[:no], source[:no], nclip[:nv], neye[:nv], nvar[:nv], nback[:nv if two_sided else 1]
+
+
+def window_coordinates(clip, viewport, depth_range):
+    """(n, 4) float64: window x, y, z and 1/w (§2.11.1)."""
+    x, y, w, h = viewport
+    n, f = depth_range
+    with np.errstate(all="ignore"):
+        q = 1.0 / clip[:, 3]
+        out = np.empty((clip.shape[0], 4), np.float64)
+        out[:, 0] = (clip[:, 0] * q + 1.0) * (w * 0.5) + x
+        out[:, 1] = (clip[:, 1] * q + 1.0) * (h * 0.5) + y
+        out[:, 2] = clip[:, 2] * q * ((f - n) * 0.5) + (f + n) * 0.5
+        out[:, 3] = q
+    return out

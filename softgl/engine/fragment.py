@@ -1,0 +1,109 @@
+"""The fragment pipeline: one function that fixes the order of §3.8-§4.1 for a span.
+
+    polygon stipple -> texturing -> colour sum -> fog -> coverage (antialiasing)
+    -> [scissor: the rasterizers clip spans to the scissor box]
+    -> alpha test -> stencil test -> depth test -> blending | logic op -> dither
+    -> colour mask -> write to every draw buffer
+
+Every rasterizer (triangles, lines, points, pixel rectangles) hands its fragments to
+`shade_span` a row-run at a time.  The stages live in their own modules: texture.py,
+fog.py, fragment_tests.py, blend.py.
+"""
+import numpy as np
+from numba import njit
+
+from softgl.engine import blend as B
+from softgl.engine import fog as FOG
+from softgl.engine import fragment_state as F
+from softgl.engine import fragment_tests as T
+from softgl.engine import texture as TEX
+
+_JIT = dict(cache=True, error_model="numpy", nogil=True)
+
+
+@njit(**_JIT)
+def fill_constant_color(n, rgba, r, g, b, a):
+    for i in range(n):
+        rgba[0, i] = r
+        rgba[1, i] = g
+        rgba[2, i] = b
+        rgba[3, i] = a
+
+
+@njit(**_JIT)
+def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, const_rgba,
+               is_polygon, colors, colors32, depth, stencil, draw_bufs, fsi, fsf,
+               stipple, tex_images, tex_desc, tex_params):
+    """Run n fragments of row y, columns x0.., through the per-fragment stages.
+
+    z: uint32 depths; rgba: float32 (4, n) colours (ignored when const_color, then
+    const_rgba holds the colour); var: float32 (K, n) other varyings (texture coordinates,
+    fog coordinate, secondary colour) at slots 4..K-1; planes: float64 (K + 1, 3), for
+    each varying a the plane of a/w (value at the span's first pixel, d/dx, d/dy) and
+    last the plane of 1/w, from which the texture stage derives its LOD; mask: uint8 live flags, updated in place;
+    cov: float32 coverage, used when use_cov."""
+    if n <= 0:
+        return
+    # polygon stipple (§3.5.2): a 32x32 pattern anchored at the window origin
+    if is_polygon and fsi[F.POLYGON_STIPPLE]:
+        srow = (y % 32) * 4
+        for i in range(n):
+            xs = (x0 + i) % 32
+            if not (stipple[srow + (xs >> 3)] >> (7 - (xs & 7))) & 1:
+                mask[i] = 0
+    units = fsi[F.TEXTURE_UNITS_ON]
+    shading_needed = (units != 0 or fsi[F.COLOR_SUM] != 0 or fsi[F.FOG] != 0 or use_cov)
+    if const_color and fsi[F.SIMPLE_WRITE] and not shading_needed:
+        # fastest path: flat colour, no per-fragment colour work, plain tests
+        if fsi[F.DEPTH_TEST]:
+            T.depth_test(depth[y], x0, n, z, mask, fsi[F.DEPTH_FUNC], fsi[F.DEPTH_WRITE] != 0)
+        if fsi[F.ANY_COLOR_WRITE]:
+            a = 255 if fsi[F.ALPHA_BITS] == 0 else B.to_unorm8(const_rgba[3])
+            packed = B.pack_rgba8(B.to_unorm8(const_rgba[0]), B.to_unorm8(const_rgba[1]),
+                                  B.to_unorm8(const_rgba[2]), a)
+            for k in range(draw_bufs.shape[0]):
+                B.write_constant(colors32[draw_bufs[k], y], x0, n, packed, mask)
+        return
+    if const_color:
+        fill_constant_color(n, rgba, const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3])
+    # texturing (§3.8): each enabled unit combines its texel with the running colour
+    if units != 0:
+        TEX.apply_units(n, x0, y, rgba, var, planes, mask, fsi, fsf, tex_images, tex_desc,
+                        tex_params)
+    # colour sum (§3.9): primary + secondary
+    if fsi[F.COLOR_SUM]:
+        s = fsi[F.SECONDARY_SLOT]
+        for c in range(3):
+            for i in range(n):
+                rgba[c, i] = min(1.0, rgba[c, i] + var[s + c, i])
+    # fog (§3.10)
+    if fsi[F.FOG]:
+        FOG.apply_fog(n, rgba, var[fsi[F.FOG_SLOT]], fsi, fsf)
+    # antialiasing coverage (§3.2): multiplies alpha
+    if use_cov:
+        for i in range(n):
+            rgba[3, i] *= cov[i]
+    # alpha test (§4.1.4)
+    if fsi[F.ALPHA_TEST]:
+        T.alpha_test(n, rgba[3], mask, fsi[F.ALPHA_FUNC], fsf[F.ALPHA_REF])
+    # stencil and depth tests (§4.1.5, §4.1.6)
+    if fsi[F.STENCIL_TEST]:
+        T.stencil_depth_test(stencil[y], depth[y], x0, n, z, mask, fsi)
+    elif fsi[F.DEPTH_TEST]:
+        T.depth_test(depth[y], x0, n, z, mask, fsi[F.DEPTH_FUNC], fsi[F.DEPTH_WRITE] != 0)
+    if not fsi[F.ANY_COLOR_WRITE]:
+        return
+    # blending or logic op, dithering (identity for RGBA8), colour mask, write (§4.1.7-§4.2.2)
+    if fsi[F.SIMPLE_WRITE]:
+        force_alpha = fsi[F.ALPHA_BITS] == 0
+        for k in range(draw_bufs.shape[0]):
+            B.write_simple(colors32[draw_bufs[k], y], x0, n, rgba, mask, force_alpha)
+    else:
+        for k in range(draw_bufs.shape[0]):
+            B.blend_logic_write(colors[draw_bufs[k], y], x0, n, rgba, mask, fsi, fsf)
+
+
+def empty_texture_arguments():
+    """Texture arguments for draws with texturing off (the kernels' types stay fixed)."""
+    return (np.zeros(1, np.uint8), np.zeros((1, TEX.DESC_SIZE), np.int64),
+            np.zeros((1, TEX.PARAM_SIZE), np.float32))

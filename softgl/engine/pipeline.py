@@ -1,0 +1,282 @@
+"""The geometry path of Fig. 1.11, from a batch of vertices to fragments.
+
+    vertex.process            per-vertex operations (transform, lighting, texcoords)
+    assembly.assemble         primitive assembly (Table 2.3)
+    clip.*                    clipping in clip space, then the viewport transform
+    facing, culling, polygon mode (§3.5.1, §3.5.4)
+    raster.{points,lines,triangles}   rasterization, each fragment through fragment.py
+
+`draw(ctx, mode, batch, indices)` is called by glEnd, glDrawArrays, glDrawElements and
+display lists alike.
+"""
+import numpy as np
+
+from softgl.GL import constants as C
+from softgl.engine import assembly
+from softgl.engine import clip as CL
+from softgl.engine import fragment_state
+from softgl.engine import selection
+from softgl.engine import texture_units
+from softgl.engine import vertex
+from softgl.engine.raster import lines as RL
+from softgl.engine.raster import points as RP
+from softgl.engine.raster import triangles as RT
+
+_EMPTY_PLANES = np.zeros((0, 4), np.float64)
+
+
+def user_clip_planes(ctx):
+    en = ctx.state.enabled
+    planes = [ctx.state.clip_planes[i] for i in range(len(ctx.state.clip_planes))
+              if en[C.GL_CLIP_PLANE0 + i]]
+    return np.array(planes, np.float64).reshape(-1, 4) if planes else _EMPTY_PLANES
+
+
+def scissor_rect(ctx):
+    fb = ctx.framebuffer
+    x0, y0, x1, y1 = 0, 0, fb.width, fb.height
+    if ctx.state.enabled[C.GL_SCISSOR_TEST]:
+        sx, sy, sw, sh = ctx.state.scissor_box
+        x0, y0 = max(x0, sx), max(y0, sy)
+        x1, y1 = min(x1, sx + sw), min(y1, sy + sh)
+    return x0, y0, max(x0, x1), max(y0, y1)
+
+
+class RasterSetup:
+    """Everything the rasterizers need that depends on state, not on geometry."""
+
+    def __init__(self, ctx, layout):
+        fb = ctx.framebuffer
+        bufs = fb.buffers_of(ctx.state.draw_buffer) or []
+        self.fsi, self.fsf = fragment_state.pack(ctx, scissor_rect(ctx), layout)
+        if not bufs:
+            self.fsi[fragment_state.ANY_COLOR_WRITE] = 0
+        self.fsi[fragment_state.POLYGON_STIPPLE] = ctx.state.enabled[C.GL_POLYGON_STIPPLE]
+        self.target = (fb.colors, fb.colors32, fb.depth, fb.stencil,
+                       np.array(bufs or [0], np.int64))
+        self.stipple = np.frombuffer(ctx.state.polygon_stipple, np.uint8).copy()
+        self.tex_args = texture_units.kernel_arguments(ctx, layout, self.fsi)
+
+
+def draw(ctx, mode, batch, indices=None):
+    """Draw a batch as primitives of mode (indices: element indices, or None for 0..n-1)."""
+    n = batch.count if indices is None else len(indices)
+    if n == 0:
+        return
+    if ctx.state.render_mode != C.GL_RENDER:
+        selection.draw(ctx, mode, batch, indices)
+        return
+    vout = vertex.process(ctx, batch)
+    kind, prim = assembly.assemble(mode, n)
+    setup = RasterSetup(ctx, vout.layout)
+    if kind == "points":
+        pts = prim if indices is None else np.asarray(indices, np.int64)[prim]
+        _draw_points(ctx, vout, pts, setup)
+    elif kind == "lines":
+        segs, prov = prim.segments, prim.provoking
+        if indices is not None:
+            idx = np.asarray(indices, np.int64)
+            segs, prov = idx[segs], idx[prov]
+        _draw_segments(ctx, vout, segs, prov, prim.resets, setup, vout.var, vout.clip,
+                       vout.eye)
+    else:
+        if indices is not None:
+            idx = np.asarray(indices, np.int64)
+            prim.triangles = idx[prim.triangles]
+            prim.provoking = idx[prim.provoking]
+            prim.edges = idx[prim.edges]
+            prim.corners = idx[prim.corners]
+        _draw_polygons(ctx, mode, vout, prim, setup)
+
+
+# ---------------------------------------------------------------------------- points
+def _draw_points(ctx, vout, pts, setup):
+    st = ctx.state
+    d = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
+    codes = CL.outcodes(d)
+    pts = pts[codes[pts] == 0]
+    if pts.size == 0:
+        return
+    win = CL.window_coordinates(vout.clip, st.viewport, st.depth_range)
+    RP.draw_points(setup.target, win, vout.var, pts, _point_size(ctx), 0.0, setup.fsi,
+                   setup.fsf, setup.stipple, setup.tex_args)
+
+
+def _point_size(ctx):
+    st = ctx.state
+    return min(max(st.point_size, st.point_size_min, 1.0 if not st.enabled[C.GL_POINT_SMOOTH] else 0.0),
+               st.point_size_max)
+
+
+# ---------------------------------------------------------------------------- lines
+def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=None,
+                   win_z_offset=None):
+    st = ctx.state
+    d = CL.plane_distances(clipc, eye, user_clip_planes(ctx))
+    codes = CL.outcodes(d)
+    back = np.zeros((1, 4), np.float32)
+    segs2, src, nclip, neye, nvar, _ = CL.clip_segments(clipc, eye, var, back, False,
+                                                       segs.astype(np.int64), d, codes)
+    if segs2.shape[0] == 0:
+        return
+    if nclip.shape[0]:
+        clipc = np.concatenate([clipc, nclip])
+        var = np.concatenate([var, nvar])
+    win = CL.window_coordinates(clipc, st.viewport, st.depth_range)
+    if win_z_offset is not None:
+        win[:len(win_z_offset), 2] += win_z_offset
+    lflags = np.zeros(segs2.shape[0], np.int32)
+    if st.shade_model == C.GL_FLAT if flat is None else flat:
+        lflags[:] = RL.FLAT
+    lprov = np.asarray(prov, np.int64)[src]
+    lresets = np.asarray(resets, bool)[src]
+    # a segment whose start was clipped away starts a new stipple run (as Mesa does)
+    width = min(max(st.line_width, 1.0), 255.0)
+    RL.draw_lines(setup.target, win, var, segs2, lflags, lprov, lresets, width,
+                  (st.enabled[C.GL_LINE_STIPPLE], st.line_stipple_pattern,
+                   st.line_stipple_repeat), 0.0, setup.fsi, setup.fsf, setup.stipple,
+                  setup.tex_args)
+
+
+# ---------------------------------------------------------------------------- polygons
+def _draw_polygons(ctx, mode, vout, prim, setup):
+    st = ctx.state
+    en = st.enabled
+    d = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
+    codes = CL.outcodes(d)
+    tris, src, nclip, neye, nvar, nback = CL.clip_polygons(
+        vout.clip, vout.eye, vout.var, vout.back, vout.two_sided, prim.triangles, d, codes)
+    if tris.shape[0] == 0 and prim.count == 0:
+        return
+    clipc, var, back = vout.clip, vout.var, vout.back
+    if nclip.shape[0]:
+        clipc = np.concatenate([clipc, nclip])
+        var = np.concatenate([var, nvar])
+        if vout.two_sided:
+            back = np.concatenate([back, nback])
+    win = CL.window_coordinates(clipc, st.viewport, st.depth_range)
+    # facing per polygon: the sign of its window-space area (§3.5.1 eq. 3.6), summed over
+    # its clipped triangles
+    poly_of_tri = prim.polygon[src]
+    a, b, c = win[tris[:, 0]], win[tris[:, 1]], win[tris[:, 2]]
+    area = ((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1]))
+    area = np.nan_to_num(area, nan=0.0, posinf=0.0, neginf=0.0)
+    poly_area = np.bincount(poly_of_tri, weights=area, minlength=prim.count)
+    ccw = poly_area > 0
+    front = ccw if st.front_face == C.GL_CCW else ~ccw
+    visible = np.ones(prim.count, bool)
+    if en[C.GL_CULL_FACE]:
+        if st.cull_face_mode == C.GL_FRONT:
+            visible = ~front
+        elif st.cull_face_mode == C.GL_BACK:
+            visible = front
+        else:
+            visible[:] = False
+    mode_of = np.where(front, st.polygon_mode[0], st.polygon_mode[1])
+    flat = st.shade_model == C.GL_FLAT
+    two = vout.two_sided
+    # filled polygons
+    fill_poly = visible & (mode_of == C.GL_FILL)
+    keep = fill_poly[poly_of_tri]
+    if keep.any():
+        t = tris[keep]
+        tp = poly_of_tri[keep]
+        tflags = np.zeros(t.shape[0], np.int32)
+        if two:
+            tflags[~front[tp]] |= RT.BACK_FACING
+        if flat:
+            tflags |= RT.FLAT
+        tprov = prim.provoking[src[keep]]
+        offset = (0.0, 0.0)
+        if en[C.GL_POLYGON_OFFSET_FILL]:
+            offset = (st.polygon_offset_factor, st.polygon_offset_units)
+        RT.draw_triangles(setup.target, win, var, back if two else np.zeros((1, 4), np.float32),
+                          t.astype(np.int32), tflags, tprov.astype(np.int32), offset,
+                          setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
+    # outlined and point polygons: their boundary edges / corners, as lines and points
+    line_poly = visible & (mode_of == C.GL_LINE)
+    point_poly = visible & (mode_of == C.GL_POINT)
+    if line_poly.any() or point_poly.any():
+        edge_ok = _edge_flags(mode, vout.edge_flag, prim.corners)
+        _draw_polygon_outlines(ctx, vout, prim, win, front, flat, line_poly, point_poly,
+                               edge_ok, setup)
+
+
+def _edge_flags(mode, flags, corners):
+    """Which boundary edges are drawn: glEdgeFlag applies to independent triangles,
+    quads and polygons; strip and fan edges are always boundary edges."""
+    if flags is None or mode not in (C.GL_TRIANGLES, C.GL_QUADS, C.GL_POLYGON):
+        return np.ones(len(corners), bool)
+    f = np.asarray(flags, bool)
+    return f[corners] if f.shape[0] > 1 else np.full(len(corners), bool(f[0]))
+
+
+def _polygon_depth_offsets(ctx, prim, win, kind_enabled):
+    """glPolygonOffset per polygon for GL_LINE / GL_POINT modes, from its depth slope."""
+    st = ctx.state
+    if not kind_enabled:
+        return np.zeros(prim.count)
+    t = prim.triangles
+    a, b, c = win[t[:, 0]], win[t[:, 1]], win[t[:, 2]]
+    dx1, dy1, dz1 = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1], b[:, 2] - a[:, 2]
+    dx2, dy2, dz2 = c[:, 0] - a[:, 0], c[:, 1] - a[:, 1], c[:, 2] - a[:, 2]
+    with np.errstate(all="ignore"):
+        det = dx1 * dy2 - dx2 * dy1
+        zx = np.where(det != 0, (dz1 * dy2 - dz2 * dy1) / det, 0.0)
+        zy = np.where(det != 0, (dz2 * dx1 - dz1 * dx2) / det, 0.0)
+    slope = np.nan_to_num(np.maximum(np.abs(zx), np.abs(zy)))
+    per_poly = np.zeros(prim.count)
+    np.maximum.at(per_poly, prim.polygon, slope)
+    return st.polygon_offset_factor * per_poly + st.polygon_offset_units * RT.DEPTH_UNIT
+
+
+def _gather(vout, rows, use_back, flat_rows):
+    """Vertex rows for outline primitives: var (with back colours where use_back, and the
+    provoking colour where flat_rows >= 0), clip and eye coordinates."""
+    var = vout.var[rows].copy()
+    if vout.two_sided and use_back.any():
+        nb = vout.back.shape[1]
+        var[use_back, :nb] = vout.back[rows[use_back]]
+        if flat_rows is not None:
+            pv_back = vout.back[flat_rows]
+    if flat_rows is not None:
+        var[:, :4] = vout.var[flat_rows, :4]
+        if vout.two_sided and use_back.any():
+            var[use_back, :4] = pv_back[use_back, :4]
+    return var, vout.clip[rows], vout.eye[rows]
+
+
+def _draw_polygon_outlines(ctx, vout, prim, win, front, flat, line_poly, point_poly, edge_ok,
+                           setup):
+    st = ctx.state
+    en = st.enabled
+    poly_prov = np.zeros(prim.count, np.int64)
+    poly_prov[prim.polygon] = prim.provoking
+    if line_poly.any():
+        sel = line_poly[prim.edge_polygon] & edge_ok
+        e = prim.edges[sel]
+        ep = prim.edge_polygon[sel]
+        rows = e.reshape(-1)
+        pol = np.repeat(ep, 2)
+        var, clipc, eye = _gather(vout, rows, ~front[pol], poly_prov[pol] if flat else None)
+        zoff = _polygon_depth_offsets(ctx, prim, win, en[C.GL_POLYGON_OFFSET_LINE])[pol]
+        segs = np.arange(len(rows), dtype=np.int64).reshape(-1, 2)
+        resets = np.ones(len(segs), bool)
+        if len(ep):
+            resets[1:] = ep[1:] != ep[:-1]          # the stipple runs around each polygon
+        _draw_segments(ctx, vout, segs, segs[:, 1], resets, setup, var, clipc, eye,
+                       flat=False, win_z_offset=zoff)
+    if point_poly.any():
+        sel = point_poly[prim.edge_polygon] & edge_ok
+        rows = prim.corners[sel]
+        pol = prim.edge_polygon[sel]
+        var, clipc, eye = _gather(vout, rows, ~front[pol], poly_prov[pol] if flat else None)
+        d = CL.plane_distances(clipc, eye, user_clip_planes(ctx))
+        inside = CL.outcodes(d) == 0
+        if not inside.any():
+            return
+        pwin = CL.window_coordinates(clipc, st.viewport, st.depth_range)
+        pwin[:, 2] += _polygon_depth_offsets(ctx, prim, win, en[C.GL_POLYGON_OFFSET_POINT])[pol]
+        pts = np.nonzero(inside)[0].astype(np.int64)
+        RP.draw_points(setup.target, pwin, var, pts, _point_size(ctx), 0.0, setup.fsi,
+                       setup.fsf, setup.stipple, setup.tex_args)

@@ -1,0 +1,1 @@
+"""Rasterizers: points, lines, polygons."""
