@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from softgl.algorithms import (depth_sort, random_scene, scan_line, visible_surface, warnock,
+from softgl.algorithms import (depth_sort, random_scene, render_scene, scan_line, warnock,
                                z_buffer)
 
 ALGOS = {"depth-sort": depth_sort, "scan-line": scan_line, "warnock": warnock}
@@ -102,9 +102,9 @@ def test_edge_on_polygons_and_colours():
     edge_on = [(2, 2, 0), (10, 10, 0), (10, 10, 5), (2, 2, 5)]
     square = [(0, 0, 1), (8, 0, 1), (8, 8, 1), (0, 8, 1)]
     for name in ("z-buffer", "depth-sort", "scan-line", "warnock"):
-        ids = visible_surface([edge_on, square], 12, 12, algorithm=name)
+        ids = render_scene([edge_on, square], 12, 12, algorithm=name)
         assert set(np.unique(ids)) == {-1, 1}
-    rgb = visible_surface([square], 12, 12, colors=[[1, 0, 0]], background=(0, 0, 1))
+    rgb = render_scene([square], 12, 12, colors=[[1, 0, 0]], background=(0, 0, 1))
     assert rgb.shape == (12, 12, 3) and tuple(rgb[0, 0]) == (1, 0, 0) and tuple(rgb[11, 11]) == (0, 0, 1)
 
 
@@ -114,7 +114,7 @@ def test_bad_input():
     with pytest.raises(ValueError):
         z_buffer([[(0, 0, 0), (1, 0, 0)]], 4, 4)
     with pytest.raises(ValueError):
-        visible_surface([], 4, 4, algorithm="ray casting")
+        render_scene([], 4, 4, algorithm="ray casting")
     with pytest.raises(ValueError):
         warnock([], 0, 4)
     assert np.all(scan_line([], 5, 3) == -1)

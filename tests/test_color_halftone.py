@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from softgl.color import (bayer_matrix, clustered_dot_matrix, floyd_steinberg, halftone,
+from softgl.color import (bayer_matrix, clustered_dot_matrix, floyd_steinberg, halftone_image,
                           ordered_dither, pattern_cells)
 
 
@@ -30,7 +30,7 @@ def test_bayer_and_clustered_matrices_are_rank_permutations():
 def test_halftone_cells_keep_the_mean(n):
     rng = np.random.default_rng(n)
     img = rng.uniform(0, 1, (7, 9))
-    out = halftone(img, n)
+    out = halftone_image(img, n)
     assert out.shape == (7 * n, 9 * n) and out.dtype == bool
     cell_means = out.reshape(7, n, 9, n).mean(axis=(1, 3))
     assert np.all(np.abs(cell_means - img) <= 0.5 / n ** 2 + 1e-12)
@@ -67,8 +67,8 @@ def test_floyd_steinberg_keeps_the_mean(serpentine):
 def test_colour_images_nan_and_levels():
     img = np.random.default_rng(0).uniform(0, 1, (8, 8, 3))
     assert floyd_steinberg(img, levels=3).shape == (8, 8, 3)
-    assert halftone(img, 2).shape == (16, 16, 3)
-    assert np.allclose(halftone(img, 2).reshape(8, 2, 8, 2, 3).mean(axis=(1, 3)),
+    assert halftone_image(img, 2).shape == (16, 16, 3)
+    assert np.allclose(halftone_image(img, 2).reshape(8, 2, 8, 2, 3).mean(axis=(1, 3)),
                        np.rint(img * 4) / 4)
     weird = np.array([[np.nan, 2.0], [-1.0, 0.5]])
     out = floyd_steinberg(weird)

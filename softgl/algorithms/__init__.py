@@ -9,4 +9,4 @@ from .antialias import antialiased_line, area_coverage, line_rectangle
 from .polygons import (fill_polygon, polygon_edges, point_in_polygon, is_convex, is_monotone,
                        ear_clipping, triangulate_monotone)
 from .visible_surface import (prepare_scene, z_buffer, depth_sort, scan_line, warnock,
-                              visible_surface, random_scene)
+                              render_scene, random_scene, ALGORITHMS)

@@ -37,7 +37,7 @@ from ._steps import Steps
 from .polygons import crossing_x, first_pixel_at_or_after
 
 __all__ = ["prepare_scene", "z_buffer", "depth_sort", "scan_line", "warnock",
-           "visible_surface", "random_scene", "ALGORITHMS"]
+           "render_scene", "random_scene", "ALGORITHMS"]
 
 EXTRA_VERTICES = 8       # room for vertices added by depth-sort splits
 
@@ -830,7 +830,7 @@ ALGORITHMS = {"depth-sort": depth_sort, "z-buffer": z_buffer, "scan-line": scan_
               "warnock": warnock}
 
 
-def visible_surface(polygons, width, height, algorithm="z-buffer", colors=None,
+def render_scene(polygons, width, height, algorithm="z-buffer", colors=None,
                     background=(0.0, 0.0, 0.0)):
     """Run one of :data:`ALGORITHMS` and return the id image, or an RGB image.
 

@@ -8,6 +8,6 @@ from .cie import (ILLUMINANTS, SRGB_PRIMARIES, cmfs, spectral_locus, white_point
 from .gamma import (intensity_levels, intensity_ratio, dynamic_range, levels_for_ratio,
                     gamma_lut, level_lut, apply_lut, gamma_encode, gamma_decode,
                     srgb_encode, srgb_decode)
-from .halftone import (bayer_matrix, clustered_dot_matrix, pattern_cells, halftone,
+from .halftone import (bayer_matrix, clustered_dot_matrix, pattern_cells, halftone_image,
                        ordered_dither, floyd_steinberg)
-from .anaglyph import anaglyph
+from .anaglyph import make_anaglyph

@@ -12,7 +12,7 @@ import numpy as np
 
 from .models import luminance
 
-__all__ = ["anaglyph", "MODES"]
+__all__ = ["make_anaglyph", "MODES"]
 
 MODES = ("red-green", "red-cyan", "red-cyan-color")
 
@@ -36,7 +36,7 @@ def _rgb(a):
     return np.repeat(a[..., None], 3, axis=2) if a.ndim == 2 else a[..., :3]
 
 
-def anaglyph(left, right, mode="red-cyan"):
+def make_anaglyph(left, right, mode="red-cyan"):
     """Compose an anaglyph (H, W, 3) float image from the left and right eye's views.
 
     ``"red-green"``: red = left luminance, green = right luminance, blue = 0 (the notes'

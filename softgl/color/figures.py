@@ -13,7 +13,7 @@ from ..algorithms.figures import TEXT, _magnify, _panel_row, font
 from ..algorithms.polygons import fill_polygon
 from .cie import ILLUMINANTS, SRGB_PRIMARIES, rgb_to_xyz_matrix, spectral_locus
 from .gamma import srgb_encode
-from .halftone import floyd_steinberg, halftone, ordered_dither, pattern_cells
+from .halftone import floyd_steinberg, halftone_image, ordered_dither, pattern_cells
 from .models import hsv_to_rgb
 
 __all__ = ["halftone_levels_figure", "cie_diagram_figure", "rgb_cube_figure",
@@ -30,7 +30,7 @@ def halftone_levels_figure(scale=8):
     panels = [levels]
     titles = ["Fig. 5.1: five levels of a 2x2 cell"]
     half_ramp = np.tile(np.linspace(0, 1, 48), (12, 1))      # halftone doubles the size
-    ramp_panels = [(halftone(half_ramp, 2).astype(float), "halftone 2x2 cells"),
+    ramp_panels = [(halftone_image(half_ramp, 2).astype(float), "halftone 2x2 cells"),
                    (ordered_dither(ramp, 4, "bayer"), "ordered dither, Bayer 4x4"),
                    (ordered_dither(ramp, 4, "clustered"), "clustered dot 4x4"),
                    (floyd_steinberg(ramp), "Floyd-Steinberg")]

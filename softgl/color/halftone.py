@@ -3,7 +3,7 @@
 A bilevel display shows more intensities than it has by spatial integration: the eye
 averages a small area of on and off pixels.
 
-* :func:`halftone` replaces every pixel by an n×n cell with one of n² + 1 patterns -- the
+* :func:`halftone_image` replaces every pixel by an n×n cell with one of n² + 1 patterns -- the
   2×2 cell gives the five levels of Fig. 5.1 -- at n times the resolution.
 * :func:`ordered_dither` keeps the resolution and compares each pixel with a threshold from
   a tiled matrix: a Bayer matrix (dispersed dots) or a clustered-dot screen (dots that grow
@@ -21,7 +21,7 @@ import numbers
 import numpy as np
 from numba import njit
 
-__all__ = ["bayer_matrix", "clustered_dot_matrix", "pattern_cells", "halftone",
+__all__ = ["bayer_matrix", "clustered_dot_matrix", "pattern_cells", "halftone_image",
            "ordered_dither", "floyd_steinberg", "FIG_5_1_MATRIX"]
 
 # threshold order of the 2×2 cell (Fig. 5.1): level k turns on the pixels with rank < k,
@@ -105,7 +105,7 @@ def _image(image):
     return np.clip(np.nan_to_num(img, nan=0.0, posinf=1.0, neginf=0.0), 0.0, 1.0)
 
 
-def halftone(image, n=2, matrix=None):
+def halftone_image(image, n=2, matrix=None):
     """Halftone approximation: each pixel becomes an n×n cell showing round(I n²) pixels.
 
     Returns a bool image n times larger in x and y ((H n, W n) or (H n, W n, C)).  The mean
