@@ -178,8 +178,8 @@ def covers(verts, counts, p, xc, yc):
 
 
 @njit(cache=True)
-def paint_polygon(verts, counts, bbox, p, ids, x_lo, x_hi, y_lo, y_hi):
-    """Scan-convert polygon p into ``ids`` within the pixel window [x_lo, x_hi) × [y_lo, y_hi)."""
+def paint_polygon(verts, counts, bbox, p, ids, x_lo, x_hi, y_lo, y_hi, value):
+    """Scan-convert polygon p into ``ids`` (writing ``value``) within [x_lo, x_hi) × [y_lo, y_hi)."""
     height = ids.shape[0]
     y_first, y_stop = pixel_rows(bbox, p, height)
     for y in range(max(y_first, y_lo), min(y_stop, y_hi)):
@@ -187,7 +187,7 @@ def paint_polygon(verts, counts, bbox, p, ids, x_lo, x_hi, y_lo, y_hi):
         if not ok:
             continue
         for x in range(max(first_pixel_at_or_after(xl), x_lo), min(first_pixel_at_or_after(xr), x_hi)):
-            ids[y, x] = p
+            ids[y, x] = value
 
 
 # ------------------------------------------------------------------------------ z-buffer
@@ -476,14 +476,18 @@ def depth_sort_kernel(verts, counts, planes, bbox, n, order, origin, eps):
 
 
 @njit(cache=True)
-def paint_in_order(verts, counts, bbox, order, painted, ids):
-    """Painter's algorithm: scan-convert the polygons back to front, later ones overwrite."""
+def paint_in_order(verts, counts, bbox, order, painted, origin, ids):
+    """Painter's algorithm: scan-convert the polygons back to front, later ones overwrite.
+
+    A split piece is painted with the id of the polygon it came from (``origin``).
+    """
     height, width = ids.shape
     for y in range(height):
         for x in range(width):
             ids[y, x] = -1
     for k in range(painted):
-        paint_polygon(verts, counts, bbox, order[k], ids, 0, width, 0, height)
+        p = order[k]
+        paint_polygon(verts, counts, bbox, p, ids, 0, width, 0, height, origin[p])
 
 
 def depth_sort(polygons, width, height, trace: bool = False):
@@ -517,9 +521,7 @@ def depth_sort(polygons, width, height, trace: bool = False):
             break
         extra *= 4
     ids = np.empty((height, width), np.int32)
-    paint_in_order(v, c, bb, order, painted, ids)
-    if n_store > n:        # split pieces carry the id of the polygon they came from
-        ids = np.where(ids >= 0, origin[np.maximum(ids, 0)], -1).astype(np.int32)
+    paint_in_order(v, c, bb, order, painted, origin, ids)
     if trace:
         return ids, Steps(f"depth sort ({tests} overlap tests, {moves} moves, {splits} splits)",
                           order=origin[order[:painted]])
@@ -756,7 +758,7 @@ def warnock_kernel(verts, counts, planes, bbox, ids, leaves):
             for y in range(y0, y1):
                 for x in range(x0, x1):
                     ids[y, x] = -1
-            paint_polygon(verts, counts, bbox, buf[kept_start], ids, x0, x1, y0, y1)
+            paint_polygon(verts, counts, bbox, buf[kept_start], ids, x0, x1, y0, y1, buf[kept_start])
             case = 1
         elif n_surround > 0:
             # (c)/(d): the nearest surrounding polygon in front of all others at the corners
