@@ -50,9 +50,9 @@ def display():
             quads(col * 64, 64 - row * 64)
         glCullFace(GL_BACK)
         for col, angle in ((3, 30), (4, 150)):
-            glViewport(col * 64, 64 - row * 64, 64, 64)
+            glViewport(col * 48, 48 - row * 48, 48, 48)
             rotated_quad(0, 0, angle)
-        glViewport(0, 0, 320, 128)
+        glViewport(0, 0, 240, 96)
     glDisable(GL_CULL_FACE)
     glFrontFace(GL_CCW)
     glCullFace(GL_BACK)
@@ -70,7 +70,7 @@ def reshape(w, h):
 
 glutInit(sys.argv)
 glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB)
-glutInitWindowSize(320, 128)
+glutInitWindowSize(240, 96)
 glutCreateWindow(b"core_cull_face")
 glutDisplayFunc(display)
 glutReshapeFunc(reshape)
