@@ -85,7 +85,7 @@ def hsv_to_rgb(hsv):
     h6 = (h % 1.0) * 6.0
     i = np.floor(h6)
     f = h6 - i
-    i = i.astype(np.int64) % 6
+    i = np.where(np.isfinite(i), i, 0).astype(np.int64) % 6
     p = v * (1.0 - s)
     q = v * (1.0 - s * f)
     t = v * (1.0 - s * (1.0 - f))
@@ -223,6 +223,7 @@ def convert(values, src: str, dst: str, white="D65"):
     if isinstance(white, str):
         cie.white_point(white)
     path = _path(src_l, dst_l)
-    for a, b in zip(path, path[1:]):
-        arr = _EDGES[(a, b)](arr, white)
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):  # NaN in, NaN out
+        for a, b in zip(path, path[1:]):
+            arr = _EDGES[(a, b)](arr, white)
     return np.array(arr, dtype=np.float64)
