@@ -20,8 +20,8 @@ convention, also used by :func:`softgl.algorithms.fill_polygon`).
 The same kernel antialiases any polygon (:func:`area_coverage`).
 
 GL_LINE_SMOOTH / GL_POLYGON_SMOOTH leave the coverage computation to the implementation;
-Mesa's software path uses box-filter coverage of the line's rectangle, i.e. the unweighted
-version here.
+Mesa's software rasterizer estimates the covered fraction of each pixel of the line's
+rectangle from sub-pixel samples, an approximation of the unweighted (box) version here.
 """
 from __future__ import annotations
 

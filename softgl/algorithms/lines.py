@@ -18,7 +18,8 @@ Where GL differs: OpenGL 1.x rasterizes lines with the *diamond-exit* rule in wi
 coordinates whose pixel centres sit at (x + 0.5, y + 0.5), and a segment is half-open (its last
 pixel is not drawn, so line strips do not draw shared vertices twice).  For a segment between
 pixel centres, the diamond-exit pixels equal the midpoint pixels except that GL leaves out the
-final pixel and may break ties differently; the engine adapts this kernel accordingly.
+final pixel and may break exact ties differently, so a GL rasterizer can reuse this kernel
+(``midpoint_kernel``) with the last pixel dropped.
 """
 from __future__ import annotations
 

@@ -13,10 +13,11 @@ span between crossings x_a < x_b fills the centres with ``x_a <= x + 0.5 < x_b``
 exactly on an edge belongs to the polygon on its right (or above a horizontal edge), and
 polygons sharing an edge never both fill, nor both miss, a pixel.
 
-GL differs only in the tie rule: GL 1.x asks that a centre on a shared edge be drawn exactly
-once and implementations use the top-left rule (Mesa: a centre on a left or a top edge is
-inside); with y growing upwards that is a different choice for centres on horizontal edges
-and on right edges.  GL_POLYGON assumes a convex polygon; :func:`fill_polygon` fills any.
+GL differs only in the tie rule: GL 1.x samples at the same pixel centres but only asks that
+a centre on an edge shared by two polygons be drawn exactly once; implementations pick their
+own rule (commonly "top-left"), so pixels whose centre lies exactly on an edge may differ
+from the rule here (left and bottom edges inclusive, y up).  GL_POLYGON assumes a convex
+polygon; :func:`fill_polygon` fills any.
 """
 from __future__ import annotations
 
