@@ -1,6 +1,7 @@
 # core_begin_modes: all ten glBegin modes in a 4x3 grid, each given leftover vertices that
 # must be ignored (an incomplete line, triangle or quad at the end), plus too-short
-# primitives that must draw nothing.
+# primitives that must draw nothing.  Colours are an affine function of the position, so
+# the (implementation-dependent) split of quads and polygons into triangles cannot show.
 from OpenGL.GL import *
 from OpenGL.GLU import *
 from OpenGL.GLUT import *
@@ -10,16 +11,12 @@ import sys
 CELL = 64
 
 
-def palette(i):
-    return ((i * 0.37) % 1.0, (0.2 + i * 0.23) % 1.0, (0.9 - i * 0.29) % 1.0)
-
-
 def emit(cell, points):
-    """glVertex for points given in cell coordinates (0..64), coloured by index."""
+    """glVertex for points given in cell coordinates (0..64), coloured by position."""
     x0 = (cell % 4) * CELL
     y0 = 256 - (cell // 4 + 1) * CELL
-    for i, (x, y) in enumerate(points):
-        glColor3f(*palette(i))
+    for x, y in points:
+        glColor3f(0.2 + 0.8 * x / CELL, 0.2 + 0.8 * y / CELL, 1.0 - 0.8 * x / CELL)
         glVertex2f(x0 + x, y0 + y)
 
 

@@ -9,11 +9,11 @@ import sys
 
 def quads():
     for i, (x, z) in enumerate(((-2.2, -2.0), (0.0, -4.0), (2.2, -6.0))):
-        glBegin(GL_QUADS)
-        glColor3f(1, 0.3 * i, 0.2); glVertex3f(x - 0.9, -0.9, z)
-        glColor3f(0.2, 1, 0.3 * i); glVertex3f(x + 0.9, -0.9, z)
-        glColor3f(0.3 * i, 0.2, 1); glVertex3f(x + 0.9, 0.9, z)
-        glColor3f(1, 1, 1); glVertex3f(x - 0.9, 0.9, z)
+        glBegin(GL_QUADS)          # colours affine in x and y: any split shades the same
+        glColor3f(1, 0.3 * i, 0.1); glVertex3f(x - 0.9, -0.9, z)
+        glColor3f(0.2, 0.3 * i, 0.5); glVertex3f(x + 0.9, -0.9, z)
+        glColor3f(0.2, 1, 0.5); glVertex3f(x + 0.9, 0.9, z)
+        glColor3f(1, 1, 0.1); glVertex3f(x - 0.9, 0.9, z)
         glEnd()
 
 

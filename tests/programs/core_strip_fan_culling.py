@@ -45,7 +45,7 @@ def polygon_cw(x0, y0):
     glBegin(GL_POLYGON)
     for i in range(6):
         a = -i * math.pi / 3 + 0.2
-        glColor3f(0.9, 0.6 + 0.06 * i, 0.1)
+        glColor3f(0.9, 0.7, 0.1)
         glVertex2f(x0 + 32.1 + 27 * math.cos(a), y0 + 32.3 + 27 * math.sin(a))
     glEnd()
 

@@ -16,8 +16,8 @@ for i in range(17):
     a = 2 * math.pi * i / 16
     positions += [(math.cos(a) * 0.55, math.sin(a) * 0.55), (math.cos(a) * 0.95, math.sin(a) * 0.95)]
 positions = np.array(positions, np.float32)
-ring_colours = np.array([(0.5 + 0.5 * math.cos(k * 0.4), 0.5, 0.5 + 0.5 * math.sin(k * 0.4))
-                         for k in range(34)], np.float32)
+# colours affine in the position (so any split of the quads shades the same)
+ring_colours = np.array([(0.5 + 0.5 * x, 0.5, 0.5 + 0.5 * y) for x, y in positions], np.float32)
 star = np.array([(0, 0)] + [(math.cos(k * math.pi / 5) * (0.9 if k % 2 == 0 else 0.4),
                              math.sin(k * math.pi / 5) * (0.9 if k % 2 == 0 else 0.4))
                             for k in range(10)], np.float32)

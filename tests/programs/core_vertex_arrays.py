@@ -38,7 +38,8 @@ def display():
     glDrawElements(GL_LINE_LOOP, 4, GL_UNSIGNED_INT, np.array([0, 2, 8, 6], np.uint32))
     glDrawArrays(GL_POINTS, 3, 4)                   # grid points 3..6
     glVertexPointer(3, GL_FLOAT, 24, packed)
-    glColorPointer(3, GL_FLOAT, 24, packed[:, 3:])  # a strided view into the same rows
+    # the colours start 12 bytes into the same rows: a contiguous 1-D view at that offset
+    glColorPointer(3, GL_FLOAT, 24, packed.reshape(-1)[3:])
     at(6, 6, 40)
     glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
     at(70, 6, 40)
