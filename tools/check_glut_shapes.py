@@ -1,0 +1,217 @@
+"""Compare softgl.GLUT's shapes (and fonts) with freeglut's own, both drawn by Mesa.
+
+Maintainer tool, not needed by users or tests.  It draws every GLUT shape twice in one
+freeglut window on Mesa: once with freeglut's glutSolid*/glutWire* and once with
+softgl.GLUT.shapes pointed at PyOpenGL's OpenGL.GL (so the geometry, not the rasterizer,
+is what is compared), and reports per case
+
+  * the number of differing pixels (lit, depth-tested, 3/4 view; the goal is 0), and
+  * whether GL feedback (GL_3D_COLOR: every primitive's window coordinates and lit colour)
+    is identical, which also compares the normals through lighting.
+
+With --fonts it does the same for glutBitmapString and glutStrokeString (all characters
+of every font).  With --write-reference it stores freeglut's geometry, captured through
+feedback in object coordinates, in tests/data/glut_freeglut_reference.npz for the unit
+tests (tests/test_glut_shapes.py, tests/test_glut_fonts.py).
+
+    python tools/check_glut_shapes.py [--fonts] [--write-reference] [--driver softpipe]
+
+Requirements: .mesa-venv with pyopengl numpy pillow; apt packages xvfb freeglut3-dev.
+"""
+import argparse
+import ctypes
+import os
+import sys
+import types
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+import mesa_common  # noqa: E402
+
+SIZE = 96
+REFERENCE = ROOT / "tests" / "data" / "glut_freeglut_reference.npz"
+
+
+def import_softgl_glut(name):
+    """Import softgl.GLUT.<name> without running the softgl / softgl.GLUT package code
+    (which needs numba and the engine, absent from the Mesa venv)."""
+    for pkg, path in (("softgl", ROOT / "softgl"), ("softgl.GLUT", ROOT / "softgl" / "GLUT")):
+        if pkg not in sys.modules:
+            mod = types.ModuleType(pkg)
+            mod.__path__ = [str(path)]
+            sys.modules[pkg] = mod
+    __import__("softgl.GLUT." + name)
+    return sys.modules["softgl.GLUT." + name]
+
+
+def shape_cases(G, lib):
+    """(label, freeglut call, softgl call name, args) for every shape."""
+    def fg(name):
+        if hasattr(G, name):
+            return getattr(G, name)
+        func = getattr(lib, name)
+        func.argtypes = [ctypes.c_double]
+        return func
+    cases = []
+    for kind in ("Solid", "Wire"):
+        cases += [
+            ("%sCube 1" % kind, "glut%sCube" % kind, (1.0,)),
+            ("%sCube 1.3" % kind, "glut%sCube" % kind, (1.3,)),
+            ("%sSphere 1 16 12" % kind, "glut%sSphere" % kind, (1.0, 16, 12)),
+            ("%sSphere 0.8 7 3" % kind, "glut%sSphere" % kind, (0.8, 7, 3)),
+            ("%sCone 0.8 1.6 12 5" % kind, "glut%sCone" % kind, (0.8, 1.6, 12, 5)),
+            ("%sCylinder 0.7 1.4 10 4" % kind, "glut%sCylinder" % kind, (0.7, 1.4, 10, 4)),
+            ("%sTorus 0.3 0.9 10 16" % kind, "glut%sTorus" % kind, (0.3, 0.9, 10, 16)),
+            ("%sTetrahedron" % kind, "glut%sTetrahedron" % kind, ()),
+            ("%sOctahedron" % kind, "glut%sOctahedron" % kind, ()),
+            ("%sDodecahedron" % kind, "glut%sDodecahedron" % kind, ()),
+            ("%sIcosahedron" % kind, "glut%sIcosahedron" % kind, ()),
+            ("%sRhombicDodecahedron" % kind, "glut%sRhombicDodecahedron" % kind, ()),
+            ("%sSierpinskiSponge 3" % kind, "glut%sSierpinskiSponge" % kind,
+             (3, (0.1, -0.2, 0.05), 1.2)),
+            ("%sTeapot 0.7" % kind, "glut%sTeapot" % kind, (0.7,)),
+            ("%sTeapot 0.9" % kind, "glut%sTeapot" % kind, (0.9,)),
+            ("%sTeacup 1.1" % kind, "glut%sTeacup" % kind, (1.1,)),
+            ("%sTeaspoon 1.2" % kind, "glut%sTeaspoon" % kind, (1.2,)),
+        ]
+    return [(label, fg(name), name, args) for label, name, args in cases]
+
+
+def setup_scene(GL, size):
+    GL.glViewport(0, 0, size, size)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()                  # the light position is taken through the modelview
+    GL.glClearColor(0.1, 0.1, 0.2, 1)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE, (0.8, 0.6, 0.3, 1))
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, (0.5, 0.5, 0.5, 1))
+    GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, 20)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glFrustum(-0.6, 0.6, -0.6, 0.6, 1.5, 10)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0, 0, -4)
+    GL.glRotatef(30, 1, 0, 0)
+    GL.glRotatef(-40, 0, 1, 0)
+
+
+def read_rgba(GL, np, size):
+    GL.glFinish()
+    data = GL.glReadPixels(0, 0, size, size, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data, np.uint8).reshape(size, size, 4).copy()
+
+
+def feedback(GL, np, draw, kind=None, n=2_000_000):
+    kind = GL.GL_3D_COLOR if kind is None else kind
+    buf = GL.glFeedbackBuffer(n, kind)
+    GL.glRenderMode(GL.GL_FEEDBACK)
+    draw()
+    GL.glRenderMode(GL.GL_RENDER)
+    arr = np.array(buf, np.float32)
+    nz = np.flatnonzero(arr)
+    return arr[:nz[-1] + 1] if len(nz) else arr[:0]
+
+
+def check_shapes(G, GL, np, lib, shapes, size):
+    bad = 0
+    for label, fg_call, name, args in shape_cases(G, lib):
+        mine = getattr(shapes, name)
+        images, fbs = [], []
+        for call in (fg_call, mine):
+            setup_scene(GL, size)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            call(*args)
+            images.append(read_rgba(GL, np, size))
+            fbs.append(feedback(GL, np, lambda: call(*args)))
+        diff = int(np.any(images[0] != images[1], axis=-1).sum())
+        same_fb = fbs[0].shape == fbs[1].shape and bool(np.array_equal(fbs[0], fbs[1], equal_nan=True))
+        covered = int(np.any(images[0] != images[0][0, 0], axis=-1).sum())
+        ok = diff == 0 and same_fb
+        bad += not ok
+        print("%-32s %6d px covered  %5d px differ  feedback %s%s"
+              % (label, covered, diff, "identical" if same_fb else "DIFFERS",
+                 "" if ok else "   <---"))
+    return bad
+
+
+def object_feedback(GL, np, draw):
+    """Feedback of `draw` in object coordinates: ortho(-4..4) with viewport (-4,-4,8,8)
+    maps x, y one to one; z is recovered from the depth range."""
+    GL.glViewport(-4, -4, 8, 8)
+    GL.glDisable(GL.GL_LIGHTING)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(-4, 4, -4, 4, -4, 4)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    return feedback(GL, np, draw, GL.GL_3D)
+
+
+def write_reference(G, GL, np, lib):
+    """freeglut's primitives for a few small shapes and its fonts, for the unit tests."""
+    out = {}
+    for label, fg_call, name, args in shape_cases(G, lib):
+        if "Teapot 0.9" in label or "Sponge" in label or "1.3" in label:
+            continue
+        out["shape:" + name + ":" + repr(args)] = object_feedback(GL, np, lambda: fg_call(*args))
+    out["shape:glutSolidSierpinskiSponge:(1, (0.1, -0.2, 0.05), 1.2)"] = object_feedback(
+        GL, np, lambda: G.glutSolidSierpinskiSponge(1, (0.1, -0.2, 0.05), 1.2))
+    import fonts_reference
+    out.update(fonts_reference.capture(G, GL, np, lib))
+    np.savez_compressed(REFERENCE, **out)
+    print("wrote", REFERENCE.relative_to(ROOT), "(%d entries)" % len(out))
+
+
+def child(args):
+    import numpy as np
+    from OpenGL import GL, GLUT as G
+    from OpenGL.platform import PLATFORM
+    lib = PLATFORM.GLUT
+    G.glutInit()
+    G.glutInitDisplayMode(G.GLUT_RGBA | G.GLUT_DEPTH | G.GLUT_SINGLE)
+    G.glutInitWindowSize(512, 512)
+    G.glutCreateWindow(b"check_glut_shapes")
+    print("GL_RENDERER:", GL.glGetString(GL.GL_RENDERER).decode())
+    shapes = import_softgl_glut("shapes")
+    shapes.use_gl(GL)
+    bad = 0
+    if args.write_reference:
+        write_reference(G, GL, np, lib)
+        return 0
+    bad += check_shapes(G, GL, np, lib, shapes, args.size)
+    if args.fonts:
+        import fonts_reference
+        fonts = import_softgl_glut("fonts")
+        fonts.use_gl(GL)
+        bad += fonts_reference.check(G, GL, np, lib, fonts)
+    print("%d case(s) differ" % bad)
+    return 1 if bad else 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--fonts", action="store_true", help="also compare the fonts")
+    ap.add_argument("--write-reference", action="store_true",
+                    help="store freeglut's geometry and glyphs for the unit tests")
+    ap.add_argument("--driver", default="llvmpipe", choices=mesa_common.DRIVERS)
+    ap.add_argument("--size", type=int, default=SIZE, help="image size (default %d)" % SIZE)
+    args = ap.parse_args()
+    if not os.environ.get("SOFTGL_CHECK_GLUT_CHILD"):
+        env = mesa_common.mesa_env(args.driver)
+        env["SOFTGL_CHECK_GLUT_CHILD"] = "1"
+        os.environ.clear()
+        os.environ.update(env)
+        if mesa_common.mesa_python() != sys.executable:
+            os.execv(mesa_common.mesa_python(), [mesa_common.mesa_python()] + sys.argv)
+    mesa_common.ensure_display(sys.argv)
+    sys.exit(child(args))
+
+
+if __name__ == "__main__":
+    main()
