@@ -4,7 +4,9 @@ transformed by the modelview matrix at the time of the call."""
 import numpy as np
 
 from softgl.engine import context as _cx
+from softgl.engine import display_list as _dl
 from softgl.engine import immediate as _im
+from softgl.engine import lighting as _lighting
 from softgl.engine import state as S
 from softgl.GL import constants as C
 from softgl.GL._command import (GL_INVALID_ENUM, GL_INVALID_VALUE, command, fail, norm_int,
@@ -161,20 +163,19 @@ _FACES = {C.GL_FRONT: (0,), C.GL_BACK: (1,), C.GL_FRONT_AND_BACK: (0, 1)}
 
 def apply_material(state, face, pname, v):
     """Set material parameter pname of the faces (validated values)."""
-    for f in _FACES[face]:
-        m = state.materials[f]
-        if pname == C.GL_AMBIENT_AND_DIFFUSE:
-            m.ambient = list(v[:4])
-            m.diffuse = list(v[:4])
-        elif pname == C.GL_SHININESS:
-            m.shininess = v[0]
-        elif pname == C.GL_COLOR_INDEXES:
-            m.color_indexes = list(v[:3])
-        else:
-            setattr(m, _MATERIAL_PARAMS[pname], list(v[:4]))
+    _lighting.apply_material(state, face, pname, v)
 
 
-def _set_material(op, face, pname, v, integer):
+def _set_material(op, args, face, pname, v, integer):
+    # Outside glBegin/glEnd a display list records the call itself; inside, the
+    # primitive carries the change (immediate.material_in_begin), so that the change
+    # applies from the next vertex on, also when the list is executed.
+    if not _im.in_begin:
+        rec = _dl.recording()
+        if rec is not None:
+            rec.record_call(op, args)
+            if not rec.execute:
+                return
     face, pname = int(face), int(pname)
     if face not in _FACES or pname not in _MATERIAL_PARAMS:
         fail(GL_INVALID_ENUM, op, (face, pname))
@@ -189,37 +190,39 @@ def _set_material(op, face, pname, v, integer):
     else:
         vals = [norm_int(c) if integer else float(c) for c in v[:4]]
     if _im.in_begin:
-        # glMaterial is allowed inside glBegin/glEnd (§2.14.2); it takes effect at once
+        # allowed inside glBegin/glEnd (§2.14.2): lights the following vertices, and is
+        # the current material after the primitive (immediate.update_current)
         _im.material_in_begin(face, pname, vals)
+        return
     ctx = _cx.get()
     apply_material(ctx.state, face, pname, vals)
     touch(ctx)
 
 
-@command(in_begin=True)
+@command(compiled=False, in_begin=True)
 def glMaterialf(face, pname, param):
     if int(pname) != C.GL_SHININESS:
         fail(GL_INVALID_ENUM, glMaterialf, (face, pname, param))
         return
-    _set_material(glMaterialf, face, pname, [param], False)
+    _set_material(glMaterialf, (face, pname, param), face, pname, [param], False)
 
 
-@command(in_begin=True)
+@command(compiled=False, in_begin=True)
 def glMateriali(face, pname, param):
     if int(pname) != C.GL_SHININESS:
         fail(GL_INVALID_ENUM, glMateriali, (face, pname, param))
         return
-    _set_material(glMateriali, face, pname, [param], False)
+    _set_material(glMateriali, (face, pname, param), face, pname, [param], False)
 
 
-@command(in_begin=True)
+@command(compiled=False, in_begin=True)
 def glMaterialfv(face, pname, params):
-    _set_material(glMaterialfv, face, pname, values(params), False)
+    _set_material(glMaterialfv, (face, pname, params), face, pname, values(params), False)
 
 
-@command(in_begin=True)
+@command(compiled=False, in_begin=True)
 def glMaterialiv(face, pname, params):
-    _set_material(glMaterialiv, face, pname, values(params), True)
+    _set_material(glMaterialiv, (face, pname, params), face, pname, values(params), True)
 
 
 def glMaterial(face, pname, params):
@@ -237,8 +240,13 @@ def glColorMaterial(face, mode):
                                           C.GL_SPECULAR, C.GL_AMBIENT_AND_DIFFUSE):
         fail(GL_INVALID_ENUM, glColorMaterial, (face, mode))
         return
-    ctx.state.color_material_face = face
-    ctx.state.color_material_parameter = mode
+    st = ctx.state
+    # while enabled, the tracked parameters follow the current colour: the old ones keep
+    # it, the new ones take it at once (§2.14.3)
+    _lighting.track_color_material(st, st.current_color)
+    st.color_material_face = face
+    st.color_material_parameter = mode
+    _lighting.track_color_material(st, st.current_color)
     touch(ctx)
 
 
@@ -275,12 +283,26 @@ def _get_material(op, face, pname, dtype):
             pname == C.GL_AMBIENT_AND_DIFFUSE:
         fail(GL_INVALID_ENUM, op, (face, pname))
         return None
-    m = ctx.state.materials[0 if face == C.GL_FRONT else 1]
+    st = ctx.state
+    m = st.materials[0 if face == C.GL_FRONT else 1]
     v = np.asarray(getattr(m, _MATERIAL_PARAMS[pname]), np.float64)
+    if _tracks_color(st, face, pname):
+        v = np.asarray(st.current_color, np.float64)
     if dtype == np.int32 and pname in _COLOR_PARAMS:
         return np.array([int(c * 2147483647.0) for c in v], np.int32)
     out = np.round(v).astype(dtype) if dtype == np.int32 else v.astype(dtype)
     return out[()] if out.ndim == 0 else out
+
+
+def _tracks_color(state, face, pname):
+    """Whether GL_COLOR_MATERIAL makes parameter pname of face follow the current colour."""
+    if not state.enabled[C.GL_COLOR_MATERIAL] or pname == C.GL_SHININESS or \
+            pname == C.GL_COLOR_INDEXES:
+        return False
+    faces = _FACES[state.color_material_face]
+    tracked = state.color_material_parameter
+    params = (C.GL_AMBIENT, C.GL_DIFFUSE) if tracked == C.GL_AMBIENT_AND_DIFFUSE else (tracked,)
+    return (0 if face == C.GL_FRONT else 1) in faces and pname in params
 
 
 @command(compiled=False)

@@ -256,7 +256,11 @@ class ImmediatePrimitive:
                            edge, self.materials)
 
     def update_current(self, state):
-        """The current values after the primitive: the last ones it specified."""
+        """The current values after the primitive: the last ones it specified (and the
+        material its glMaterial calls left)."""
+        if self.materials:
+            from softgl.engine import lighting
+            lighting.apply_material_changes(state, self.materials)
         for name, v in self.last.items():
             if name.startswith("texcoord"):
                 state.current_texcoord[int(name[-1])] = list(v)
