@@ -153,6 +153,142 @@ def object_feedback(GL, np, draw):
     return feedback(GL, np, draw, GL.GL_3D)
 
 
+BITMAP_FONTS = [("GLUT_BITMAP_8_BY_13", "fixed8x13"), ("GLUT_BITMAP_9_BY_15", "fixed9x15"),
+                ("GLUT_BITMAP_HELVETICA_10", "helvetica10"),
+                ("GLUT_BITMAP_HELVETICA_12", "helvetica12"),
+                ("GLUT_BITMAP_HELVETICA_18", "helvetica18"),
+                ("GLUT_BITMAP_TIMES_ROMAN_10", "times10"), ("GLUT_BITMAP_TIMES_ROMAN_24", "times24")]
+STROKE_FONTS = [("GLUT_STROKE_ROMAN", "roman"), ("GLUT_STROKE_MONO_ROMAN", "mono_roman")]
+CELL = 32          # bitmap glyph grid: 16 x 16 cells, the origin at (8, 8) in each
+
+
+def pixel_setup(GL, width, height):
+    GL.glViewport(0, 0, width, height)
+    GL.glDisable(GL.GL_LIGHTING)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, width, 0, height, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glClearColor(0, 0, 0, 0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glColor3f(1, 1, 1)
+
+
+def bitmap_grid(GL, np, draw_char):
+    """Every character 1..255 drawn alone in its cell; (256, CELL, CELL) bool, rows up."""
+    size = 16 * CELL
+    pixel_setup(GL, size, size)
+    for c in range(1, 256):
+        GL.glRasterPos2i((c % 16) * CELL + 8, (c // 16) * CELL + 8)
+        draw_char(c)
+    img = read_rgba(GL, np, size)[..., 0] > 0
+    return img.reshape(16, CELL, 16, CELL).transpose(0, 2, 1, 3).reshape(256, CELL, CELL)
+
+
+def bitmap_text(GL, np, draw_string, height):
+    """All of 1..255 but the newline as 16 lines of glutBitmapString text."""
+    pixel_setup(GL, 512, 512)
+    GL.glRasterPos2i(4, 512 - height - 2)
+    chars = bytes(c for c in range(1, 256) if c != 10)
+    draw_string(b"\n".join(chars[i:i + 16] for i in range(0, len(chars), 16)))
+    return read_rgba(GL, np, 512)
+
+
+def stroke_grid(GL, np, draw_char):
+    """Every character 0..127 at scale 0.2 in a 16 x 8 grid of 40 x 48 pixel cells."""
+    pixel_setup(GL, 640, 384)
+    for c in range(128):
+        GL.glLoadIdentity()
+        GL.glTranslatef((c % 16) * 40 + 5.25, (c // 16) * 48 + 10.5, 0)
+        GL.glScalef(0.2, 0.2, 1)
+        draw_char(c)
+    return _read(GL, np, 640, 384)
+
+
+def _read(GL, np, w, h):
+    GL.glFinish()
+    data = GL.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data, np.uint8).reshape(h, w, 4).copy()
+
+
+def stroke_text(GL, np, draw_string):
+    pixel_setup(GL, 640, 384)
+    GL.glTranslatef(4.5, 330.25, 0)
+    GL.glScalef(0.17, 0.17, 1)
+    chars = bytes(range(32, 128))
+    draw_string(b"\n".join(chars[i:i + 24] for i in range(0, len(chars), 24)))
+    return _read(GL, np, 640, 384)
+
+
+def check_fonts(G, GL, np, lib, fonts):
+    bad = 0
+    lib.glutStrokeWidthf.restype = ctypes.c_float
+    lib.glutStrokeWidthf.argtypes = [ctypes.c_void_p, ctypes.c_int]
+    for name, key in BITMAP_FONTS:
+        fg_font, my_font = getattr(G, name), getattr(fonts, name)
+        a = bitmap_grid(GL, np, lambda c: G.glutBitmapCharacter(fg_font, c))
+        b = bitmap_grid(GL, np, lambda c: fonts.glutBitmapCharacter(my_font, c))
+        differ = [c for c in range(1, 256) if not np.array_equal(a[c], b[c])]
+        ta = bitmap_text(GL, np, lambda s: G.glutBitmapString(fg_font, s),
+                         G.glutBitmapHeight(fg_font))
+        tb = bitmap_text(GL, np, lambda s: fonts.glutBitmapString(my_font, s),
+                         fonts.glutBitmapHeight(my_font))
+        text_px = int(np.any(ta != tb, axis=-1).sum())
+        widths = all(G.glutBitmapWidth(fg_font, c) == fonts.glutBitmapWidth(my_font, c)
+                     for c in range(256))
+        same_h = G.glutBitmapHeight(fg_font) == fonts.glutBitmapHeight(my_font)
+        ok = widths and same_h
+        bad += not ok
+        print("%-28s widths %s  height %s  glyphs differing %3d/255 %s  string: %d px differ"
+              % (name, "same" if widths else "DIFFER", "same" if same_h else "DIFFERS",
+                 len(differ), differ, text_px))
+    for name, key in STROKE_FONTS:
+        fg_font, my_font = getattr(G, name), getattr(fonts, name)
+        a = stroke_grid(GL, np, lambda c: G.glutStrokeCharacter(fg_font, c))
+        b = stroke_grid(GL, np, lambda c: fonts.glutStrokeCharacter(my_font, c))
+        px = int(np.any(a != b, axis=-1).sum())
+        ta = stroke_text(GL, np, lambda s: G.glutStrokeString(fg_font, s))
+        tb = stroke_text(GL, np, lambda s: fonts.glutStrokeString(my_font, s))
+        text_px = int(np.any(ta != tb, axis=-1).sum())
+        widths = all(lib.glutStrokeWidthf(fg_font, c) == fonts.glutStrokeWidthf(my_font, c)
+                     and G.glutStrokeWidth(fg_font, c) == fonts.glutStrokeWidth(my_font, c)
+                     for c in range(128))
+        same_h = abs(G.glutStrokeHeight(fg_font) - fonts.glutStrokeHeight(my_font)) == 0
+        ok = widths and same_h and px == 0 and text_px == 0
+        bad += not ok
+        print("%-28s widths %s  height %s  glyph grid: %d px differ  string: %d px differ"
+              % (name, "same" if widths else "DIFFER", "same" if same_h else "DIFFERS",
+                 px, text_px))
+    return bad
+
+
+def capture_fonts(G, GL, np, lib):
+    """freeglut's fonts for the unit tests: bitmap glyph masks (packed) and widths, stroke
+    vertices through feedback in object coordinates, advances."""
+    out = {}
+    lib.glutStrokeWidthf.restype = ctypes.c_float
+    lib.glutStrokeWidthf.argtypes = [ctypes.c_void_p, ctypes.c_int]
+    for name, key in BITMAP_FONTS:
+        font = getattr(G, name)
+        masks = bitmap_grid(GL, np, lambda c: G.glutBitmapCharacter(font, c))
+        out["bitmap:%s:masks" % key] = np.packbits(masks, axis=-1)
+        out["bitmap:%s:widths" % key] = np.array([G.glutBitmapWidth(font, c)
+                                                  for c in range(256)], np.int32)
+        out["bitmap:%s:height" % key] = np.int32(G.glutBitmapHeight(font))
+    for name, key in STROKE_FONTS:
+        font = getattr(G, name)
+        chunks = [object_feedback(GL, np, lambda: G.glutStrokeCharacter(font, c))
+                  for c in range(128)]
+        out["stroke:%s:feedback" % key] = np.concatenate(chunks).astype(np.float32)
+        out["stroke:%s:offsets" % key] = np.cumsum([0] + [len(x) for x in chunks]).astype(np.int32)
+        out["stroke:%s:advance" % key] = np.array([lib.glutStrokeWidthf(font, c)
+                                                   for c in range(128)], np.float32)
+        out["stroke:%s:height" % key] = np.float32(G.glutStrokeHeight(font))
+    return out
+
+
 def write_reference(G, GL, np, lib):
     """freeglut's primitives for a few small shapes and its fonts, for the unit tests."""
     out = {}
@@ -162,8 +298,7 @@ def write_reference(G, GL, np, lib):
         out["shape:" + name + ":" + repr(args)] = object_feedback(GL, np, lambda: fg_call(*args))
     out["shape:glutSolidSierpinskiSponge:(1, (0.1, -0.2, 0.05), 1.2)"] = object_feedback(
         GL, np, lambda: G.glutSolidSierpinskiSponge(1, (0.1, -0.2, 0.05), 1.2))
-    import fonts_reference
-    out.update(fonts_reference.capture(G, GL, np, lib))
+    out.update(capture_fonts(G, GL, np, lib))
     np.savez_compressed(REFERENCE, **out)
     print("wrote", REFERENCE.relative_to(ROOT), "(%d entries)" % len(out))
 
@@ -175,7 +310,7 @@ def child(args):
     lib = PLATFORM.GLUT
     G.glutInit()
     G.glutInitDisplayMode(G.GLUT_RGBA | G.GLUT_DEPTH | G.GLUT_SINGLE)
-    G.glutInitWindowSize(512, 512)
+    G.glutInitWindowSize(640, 640)
     G.glutCreateWindow(b"check_glut_shapes")
     print("GL_RENDERER:", GL.glGetString(GL.GL_RENDERER).decode())
     shapes = import_softgl_glut("shapes")
@@ -186,10 +321,9 @@ def child(args):
         return 0
     bad += check_shapes(G, GL, np, lib, shapes, args.size)
     if args.fonts:
-        import fonts_reference
         fonts = import_softgl_glut("fonts")
         fonts.use_gl(GL)
-        bad += fonts_reference.check(G, GL, np, lib, fonts)
+        bad += check_fonts(G, GL, np, lib, fonts)
     print("%d case(s) differ" % bad)
     return 1 if bad else 0
 
