@@ -160,14 +160,14 @@ class FakeClock:
 class GlutTakeover:
     """Replaces GLUT's main loop and callbacks registration with the capture protocol."""
 
-    def __init__(self, glut, gl, frames, size, out_png, force_double=False):
+    def __init__(self, glut, gl, clock, frames, size, out_png, force_double=False):
         self.glut = glut
         self.force_double = force_double
         self.gl = gl
         self.frames = frames
         self.size_override = size
         self.out_png = out_png
-        self.clock = FakeClock()
+        self.clock = clock
         self.requested_size = DEFAULT_WINDOW_SIZE
         self.display_mode = None
         self.window_size = None
@@ -182,7 +182,6 @@ class GlutTakeover:
 
     # -- installation -------------------------------------------------------------------
     def install(self):
-        self.clock.install()
         replacements = {
             "glutInitWindowSize": self.init_window_size,
             "glutInitDisplayMode": self.init_display_mode,
@@ -341,6 +340,37 @@ class GlutTakeover:
         Image.fromarray(self.captured, "RGB").save(self.out_png)
 
 
+class _InstallWhenImported:
+    """A sys.meta_path finder that runs a hook right after one module is imported.
+
+    The GLUT takeover must not import OpenGL.GL before the program does: PyOpenGL reads
+    switches such as OpenGL.ERROR_CHECKING when OpenGL.GL is first imported, and programs
+    set them after `import OpenGL`.  So the takeover is installed when the program itself
+    imports OpenGL.GLUT.
+    """
+
+    def __init__(self, module_name, hook):
+        self.module_name = module_name
+        self.hook = hook
+
+    def find_spec(self, fullname, path=None, target=None):
+        if fullname != self.module_name:
+            return None
+        import importlib.machinery
+        spec = importlib.machinery.PathFinder.find_spec(fullname, path)
+        if spec is None or spec.loader is None:
+            return None
+        original_exec = spec.loader.exec_module
+        hook = self.hook
+
+        def exec_module(module):
+            original_exec(module)
+            hook(module)
+        spec.loader.exec_module = exec_module
+        sys.meta_path.remove(self)
+        return spec
+
+
 def run_child(config):
     """Entry point of the child process (runs on Mesa)."""
     import random
@@ -352,17 +382,24 @@ def run_child(config):
     random.seed(0)
     import numpy
     numpy.random.seed(0)
-    import OpenGL.GL as gl
-    import OpenGL.GLUT as glut
-    # Mesa 22's softpipe cannot render into a single-buffered GLX window on Xvfb (its
-    # fake-front update fails with BadMatch in X_GetImage), so for softpipe the visual is
-    # made double-buffered and the frame read from GL_BACK; the program does not notice
-    # except through GL_DOUBLEBUFFER / GL_DRAW_BUFFER queries.  llvmpipe (the reference)
-    # always gets the visual the program asked for.
-    takeover = GlutTakeover(glut, gl, config["frames"],
-                            tuple(config["size"]) if config["size"] else None,
-                            config["out_png"], force_double=config["force_double"])
-    takeover.install()
+    clock = FakeClock()
+    clock.install()
+    takeovers = []
+
+    def take_over(glut_module):
+        import OpenGL.GL as gl
+        # Mesa 22's softpipe cannot render into a single-buffered GLX window on Xvfb (its
+        # fake-front update fails with BadMatch in X_GetImage), so for softpipe the visual
+        # is made double-buffered and the frame read from GL_BACK; the program does not
+        # notice except through GL_DOUBLEBUFFER / GL_DRAW_BUFFER queries.  llvmpipe (the
+        # reference) always gets the visual the program asked for.
+        takeover = GlutTakeover(glut_module, gl, clock, config["frames"],
+                                tuple(config["size"]) if config["size"] else None,
+                                config["out_png"], force_double=config["force_double"])
+        takeover.install()
+        takeovers.append(takeover)
+
+    sys.meta_path.insert(0, _InstallWhenImported("OpenGL.GLUT", take_over))
     try:
         runpy.run_path(str(program), run_name="__main__")
     except _MainLoopFinished:
@@ -371,7 +408,7 @@ def run_child(config):
         if exit_request.code not in (None, 0):
             raise
     sys.stdout.flush()
-    if config["out_png"] and takeover.captured is None:
+    if config["out_png"] and (not takeovers or takeovers[0].captured is None):
         print("mesa_reference: the program ended without reaching glutMainLoop",
               file=sys.stderr)
         sys.stderr.flush()
