@@ -4,6 +4,8 @@ Headless, a menu is chosen with the launcher's --menu VALUE (the entry value of 
 menu attached to the right button of the current window, searched through its
 submenus); in a Tk window the attached button pops the menu up.
 """
+__all__ = ['glutCreateMenu', 'glutDestroyMenu', 'glutGetMenu', 'glutSetMenu', 'glutAddMenuEntry', 'glutAddSubMenu', 'glutChangeToMenuEntry', 'glutChangeToSubMenu', 'glutRemoveMenuItem', 'glutAttachMenu', 'glutDetachMenu', 'glutMenuStatusFunc']
+
 _menus = {}          # id -> Menu
 _current = None
 _next = 1
@@ -91,6 +93,7 @@ def glutMenuStatusFunc(func):
 
 
 glutMenuStateFunc = glutMenuStatusFunc
+__all__.append("glutMenuStateFunc")
 
 
 def num_items():

@@ -22,6 +22,8 @@ import softgl
 from softgl.engine import context as _cx
 from softgl.GLUT import constants as G
 
+__all__ = ['glutCloseFunc', 'glutCreateSubWindow', 'glutCreateWindow', 'glutDestroyWindow', 'glutDeviceGet', 'glutDisplayFunc', 'glutEntryFunc', 'glutExtensionSupported', 'glutForceJoystickFunc', 'glutFullScreen', 'glutFullScreenToggle', 'glutGet', 'glutGetModifiers', 'glutGetWindow', 'glutHideWindow', 'glutIconifyWindow', 'glutIdleFunc', 'glutIgnoreKeyRepeat', 'glutInit', 'glutInitContextFlags', 'glutInitContextProfile', 'glutInitContextVersion', 'glutInitDisplayMode', 'glutInitDisplayString', 'glutInitWindowPosition', 'glutInitWindowSize', 'glutJoystickFunc', 'glutKeyboardFunc', 'glutKeyboardUpFunc', 'glutLayerGet', 'glutLeaveFullScreen', 'glutLeaveMainLoop', 'glutMainLoop', 'glutMainLoopEvent', 'glutMotionFunc', 'glutMouseFunc', 'glutMouseWheelFunc', 'glutOverlayDisplayFunc', 'glutPassiveMotionFunc', 'glutPopWindow', 'glutPositionWindow', 'glutPostRedisplay', 'glutPostWindowRedisplay', 'glutPushWindow', 'glutReportErrors', 'glutReshapeFunc', 'glutReshapeWindow', 'glutSetCursor', 'glutSetIconTitle', 'glutSetKeyRepeat', 'glutSetOption', 'glutSetWindow', 'glutSetWindowTitle', 'glutShowWindow', 'glutSpecialFunc', 'glutSpecialUpFunc', 'glutSwapBuffers', 'glutTimerFunc', 'glutVisibilityFunc', 'glutWMCloseFunc', 'glutWarpPointer', 'glutWindowStatusFunc'] + ["configure", "reset"]
+
 # ------------------------------------------------------------------ module state
 _initialized = False
 _init_time = time.monotonic()

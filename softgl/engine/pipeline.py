@@ -18,7 +18,7 @@ from softgl.engine import fragment_state
 from softgl.engine import selection
 from softgl.engine import texture_units
 from softgl.engine import vertex
-from softgl.engine.raster import lines as RL
+from softgl.engine.raster import line_setup as LS
 from softgl.engine.raster import points as RP
 from softgl.engine.raster import triangles as RT
 
@@ -125,17 +125,23 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
     win = CL.window_coordinates(clipc, st.viewport, st.depth_range)
     if win_z_offset is not None:
         win[:len(win_z_offset), 2] += win_z_offset
-    lflags = np.zeros(segs2.shape[0], np.int32)
-    if st.shade_model == C.GL_FLAT if flat is None else flat:
-        lflags[:] = RL.FLAT
+    flat_colors = (st.shade_model == C.GL_FLAT) if flat is None else flat
     lprov = np.asarray(prov, np.int64)[src]
-    lresets = np.asarray(resets, bool)[src]
-    # a segment whose start was clipped away starts a new stipple run (as Mesa does)
+    if st.enabled[C.GL_LINE_STIPPLE]:
+        win, var, segs2 = LS.stipple_pieces(
+            win, var, segs2, lprov, np.asarray(resets, bool)[src],
+            int(st.line_stipple_pattern), max(1, int(st.line_stipple_repeat)), flat_colors)
+        flat_colors = False              # the pieces carry their provoking colour
+        lprov = segs2[:, 1].copy()
     width = min(max(st.line_width, 1.0), 255.0)
-    RL.draw_lines(setup.target, win, var, segs2, lflags, lprov, lresets, width,
-                  (st.enabled[C.GL_LINE_STIPPLE], st.line_stipple_pattern,
-                   st.line_stipple_repeat), 0.0, setup.fsi, setup.fsf, setup.stipple,
-                  setup.tex_args)
+    qwin, qvar, qtris = LS.line_quads(win, var, segs2, width, ctx.framebuffer.height,
+                                      flat_colors, lprov)
+    if qtris.shape[0] == 0:
+        return
+    tflags = np.full(qtris.shape[0], RT.NOT_POLYGON, np.int32)
+    RT.draw_triangles(setup.target, qwin, qvar, np.zeros((1, 4), np.float32), qtris, tflags,
+                      np.zeros(qtris.shape[0], np.int32), (0.0, 0.0), setup.fsi, setup.fsf,
+                      setup.stipple, setup.tex_args)
 
 
 # ---------------------------------------------------------------------------- polygons

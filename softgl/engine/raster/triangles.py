@@ -3,7 +3,8 @@
 A fragment is produced for each pixel whose centre lies inside the triangle.  Vertices are
 snapped to 1/256 pixel (SUBPIXEL_BITS = 8, as llvmpipe does); the three edge functions are
 then exact integers, and a centre exactly on an edge belongs to the triangle when the edge
-is a left edge or a top edge (the top-left rule), so that triangles sharing an edge never
+is a left edge or a bottom edge (the bottom-left rule Mesa uses for GL's lower-left
+origin), so that triangles sharing an edge never
 both produce, nor both miss, a fragment on it.  For each row the covered columns follow
 from the edge functions by exact integer division, so no pixel outside is ever visited.
 
@@ -30,6 +31,7 @@ DEPTH_UNIT = 1.0 / (1 << 24)            # r of glPolygonOffset: the depth buffer
 # per-triangle flags
 BACK_FACING = 1       # use the back colours (two-sided lighting)
 FLAT = 2              # flat shading: the colour of the provoking vertex everywhere
+NOT_POLYGON = 4       # a line's parallelogram: polygon stipple does not apply
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -113,16 +115,17 @@ def raster_band(band, band_height, offsets, ids, win, var, back, tris, tflags, t
             i1, i2 = i2, i1
             X1, Y1, X2, Y2 = X2, Y2, X1, Y1
         # edge functions E = A X + B Y + C, positive inside; bias 1 excludes a centre on a
-        # right or bottom edge, bias 0 keeps it on a left or top edge
+        # right or top edge, bias 0 keeps it on a left or bottom edge (Mesa's convention
+        # for GL's lower-left origin)
         A0, B0 = Y0 - Y1, X1 - X0
         A1, B1 = Y1 - Y2, X2 - X1
         A2, B2 = Y2 - Y0, X0 - X2
         C0 = X0 * Y1 - X1 * Y0
         C1 = X1 * Y2 - X2 * Y1
         C2 = X2 * Y0 - X0 * Y2
-        k0 = 0 if (A0 > 0 or (A0 == 0 and B0 < 0)) else 1
-        k1 = 0 if (A1 > 0 or (A1 == 0 and B1 < 0)) else 1
-        k2 = 0 if (A2 > 0 or (A2 == 0 and B2 < 0)) else 1
+        k0 = 0 if (A0 > 0 or (A0 == 0 and B0 > 0)) else 1
+        k1 = 0 if (A1 > 0 or (A1 == 0 and B1 > 0)) else 1
+        k2 = 0 if (A2 > 0 or (A2 == 0 and B2 > 0)) else 1
         ymin = min(Y0, Y1, Y2)
         ymax = max(Y0, Y1, Y2)
         ra = max(row0, -((HALF - ymin) // SUBPIXEL))        # ceil((ymin - HALF) / SUBPIXEL)
@@ -235,7 +238,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, tris, tflags, t
                     for i in range(n):
                         vspan[k, i] = (ps + pxk * i) / (qs + qx * i)
             FR.shade_span(y, xl, n, zspan, rgba, vspan, planes, mask, cov, False, const,
-                          const_rgba, True, colors, colors32, depth, stencil, draw_bufs, fsi, fsf,
+                          const_rgba, (flags & NOT_POLYGON) == 0, colors, colors32, depth, stencil, draw_bufs, fsi, fsf,
                           stipple, tex_images, tex_desc, tex_params)
 
 
