@@ -140,14 +140,14 @@ def check_shapes(G, GL, np, lib, shapes, size):
     return bad
 
 
-def object_feedback(GL, np, draw):
-    """Feedback of `draw` in object coordinates: ortho(-4..4) with viewport (-4,-4,8,8)
-    maps x, y one to one; z is recovered from the depth range."""
-    GL.glViewport(-4, -4, 8, 8)
+def object_feedback(GL, np, draw, extent=4):
+    """Feedback of `draw` in object coordinates: ortho(-e..e) with viewport (-e,-e,2e,2e)
+    maps x, y one to one; z is recovered from the depth range [-e, e]."""
+    GL.glViewport(-extent, -extent, 2 * extent, 2 * extent)
     GL.glDisable(GL.GL_LIGHTING)
     GL.glMatrixMode(GL.GL_PROJECTION)
     GL.glLoadIdentity()
-    GL.glOrtho(-4, 4, -4, 4, -4, 4)
+    GL.glOrtho(-extent, extent, -extent, extent, -extent, extent)
     GL.glMatrixMode(GL.GL_MODELVIEW)
     GL.glLoadIdentity()
     return feedback(GL, np, draw, GL.GL_3D)
@@ -279,7 +279,7 @@ def capture_fonts(G, GL, np, lib):
         out["bitmap:%s:height" % key] = np.int32(G.glutBitmapHeight(font))
     for name, key in STROKE_FONTS:
         font = getattr(G, name)
-        chunks = [object_feedback(GL, np, lambda: G.glutStrokeCharacter(font, c))
+        chunks = [object_feedback(GL, np, lambda: G.glutStrokeCharacter(font, c), 256)
                   for c in range(128)]
         out["stroke:%s:feedback" % key] = np.concatenate(chunks).astype(np.float32)
         out["stroke:%s:offsets" % key] = np.cumsum([0] + [len(x) for x in chunks]).astype(np.int32)
