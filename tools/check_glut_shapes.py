@@ -12,9 +12,13 @@ is what is compared), and reports per case
 With --fonts it does the same for glutBitmapString and glutStrokeString (all characters
 of every font).  With --write-reference it stores freeglut's geometry, captured through
 feedback in object coordinates, in tests/data/glut_freeglut_reference.npz for the unit
-tests (tests/test_glut_shapes.py, tests/test_glut_fonts.py).
+tests (tests/test_glut_shapes.py, tests/test_glut_fonts.py).  With --write-images it
+renders the scenes of tests/glut_render_scenes.py with freeglut on llvmpipe and softpipe
+and stores llvmpipe's frames with the llvmpipe-vs-softpipe calibration in
+tests/data/glut_render_mesa.npz (for tests/pending_test_glut_render.py).
 
-    python tools/check_glut_shapes.py [--fonts] [--write-reference] [--driver softpipe]
+    python tools/check_glut_shapes.py [--fonts] [--write-reference] [--write-images]
+                                      [--driver softpipe]
 
 Requirements: .mesa-venv with pyopengl numpy pillow; apt packages xvfb freeglut3-dev.
 """
@@ -32,6 +36,7 @@ import mesa_common  # noqa: E402
 
 SIZE = 96
 REFERENCE = ROOT / "tests" / "data" / "glut_freeglut_reference.npz"
+IMAGES = ROOT / "tests" / "data" / "glut_render_mesa.npz"
 
 
 def import_softgl_glut(name):
@@ -309,13 +314,25 @@ def child(args):
     from OpenGL.platform import PLATFORM
     lib = PLATFORM.GLUT
     G.glutInit()
-    G.glutInitDisplayMode(G.GLUT_RGBA | G.GLUT_DEPTH | G.GLUT_SINGLE)
+    G.glutInitDisplayMode(G.GLUT_RGBA | G.GLUT_DEPTH | G.GLUT_DOUBLE)   # read the back buffer
     G.glutInitWindowSize(640, 640)
     G.glutCreateWindow(b"check_glut_shapes")
+    GL.glDrawBuffer(GL.GL_BACK)
+    GL.glReadBuffer(GL.GL_BACK)
     print("GL_RENDERER:", GL.glGetString(GL.GL_RENDERER).decode())
     shapes = import_softgl_glut("shapes")
     shapes.use_gl(GL)
     bad = 0
+    if args.render_frames:
+        sys.path.insert(0, str(ROOT / "tests"))
+        import glut_render_scenes as scenes
+        frames = {}
+        for name, scene in scenes.SCENES.items():
+            scene(GL, G)
+            rgba = _read(GL, np, scenes.WIDTH, scenes.HEIGHT)
+            frames[name] = rgba[::-1, :, :3].copy()           # top row first
+        np.savez_compressed(args.render_frames, **frames)
+        return 0
     if args.write_reference:
         write_reference(G, GL, np, lib)
         return 0
@@ -328,6 +345,33 @@ def child(args):
     return 1 if bad else 0
 
 
+def write_images():
+    """Render the scenes on llvmpipe and softpipe; keep llvmpipe's frames and the
+    difference between the two drivers as each scene's calibration."""
+    import json
+    import subprocess
+    import tempfile
+    import numpy as np
+    sys.path.insert(0, str(ROOT / "tests"))
+    from imagecompare import image_metrics
+    frames = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for driver in mesa_common.DRIVERS:
+            out = Path(tmp) / (driver + ".npz")
+            subprocess.run([sys.executable, __file__, "--driver", driver, "--render-frames",
+                            str(out)], check=True)
+            with np.load(out) as data:
+                frames[driver] = {k: data[k] for k in data.files}
+    llvm, soft = frames["llvmpipe"], frames["softpipe"]
+    calibration = {name: image_metrics(soft[name], llvm[name]) for name in llvm}
+    np.savez_compressed(IMAGES, calibration=np.array(json.dumps(calibration, sort_keys=True)),
+                        **{"frame:" + k: v for k, v in llvm.items()})
+    for name, cal in sorted(calibration.items()):
+        print("%-14s softpipe vs llvmpipe: %s" % (name, cal))
+    print("wrote", IMAGES.relative_to(ROOT))
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--fonts", action="store_true", help="also compare the fonts")
@@ -335,7 +379,12 @@ def main():
                     help="store freeglut's geometry and glyphs for the unit tests")
     ap.add_argument("--driver", default="llvmpipe", choices=mesa_common.DRIVERS)
     ap.add_argument("--size", type=int, default=SIZE, help="image size (default %d)" % SIZE)
+    ap.add_argument("--write-images", action="store_true",
+                    help="store Mesa frames of tests/glut_render_scenes.py for the render tests")
+    ap.add_argument("--render-frames", help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.write_images:
+        sys.exit(write_images())
     if not os.environ.get("SOFTGL_CHECK_GLUT_CHILD"):
         env = mesa_common.mesa_env(args.driver)
         env["SOFTGL_CHECK_GLUT_CHILD"] = "1"
