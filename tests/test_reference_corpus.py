@@ -56,3 +56,42 @@ def test_reference_is_current(name):
     calibration = case["calibration"]
     assert 0.0 <= calibration["frac_diff"] <= 1.0 and 0.0 <= calibration["frac_unmatched"] <= 1.0
     assert image.std() > 0, "a blank reference tests nothing"
+
+
+GL_ERROR_NAMES = {"GL_INVALID_ENUM", "GL_INVALID_VALUE", "GL_INVALID_OPERATION",
+                  "GL_STACK_OVERFLOW", "GL_STACK_UNDERFLOW", "GL_OUT_OF_MEMORY"}
+
+
+def _plain_argument(value):
+    """Arguments in gl_errors.json are data only: numbers, null, enum names, lists of these,
+    and typed arrays."""
+    if value is None or isinstance(value, (bool, int, float)):
+        return True
+    if isinstance(value, str):
+        return re.fullmatch(r"GL_[A-Z0-9_]+", value) is not None
+    if isinstance(value, list):
+        return all(_plain_argument(v) for v in value)
+    if isinstance(value, dict):
+        return (set(value) == {"array", "values"}
+                and value["array"] in ("uint8", "uint16", "uint32", "int32", "float32")
+                and all(isinstance(v, (int, float)) for v in value["values"]))
+    return False
+
+
+def test_gl_error_reference_is_plain_data_and_exercises_faults():
+    data = json.loads((REFERENCE_DIR / "gl_errors.json").read_text(encoding="utf-8"))
+    sequences = data["sequences"]
+    assert len(sequences) >= 20
+    seen_errors = set()
+    for sequence in sequences:
+        assert sequence["calls"], sequence["id"]
+        for entry in sequence["calls"]:
+            assert re.fullmatch(r"gl[A-Z][A-Za-z0-9]*", entry["call"]), entry
+            assert _plain_argument(entry["args"]), entry
+            assert set(entry) <= {"call", "args", "errors", "count", "result"}, entry
+            for name in entry.get("errors", []):
+                assert name in GL_ERROR_NAMES, entry
+                seen_errors.add(name)
+            if "count" in entry:
+                assert len(entry["result"]) == entry["count"], entry
+    assert seen_errors == GL_ERROR_NAMES - {"GL_OUT_OF_MEMORY"}

@@ -73,7 +73,6 @@ check("glPixelStorei(GL_PACK_ROW_LENGTH, -1)", glPixelStorei, GL_PACK_ROW_LENGTH
 check("glAccum(GL_ACCUM, 1) without accum buffer", glAccum, GL_ACCUM, 1.0)
 check("glDrawBuffer(GL_AUX0) without aux buffers", glDrawBuffer, GL_AUX0)
 check("glReadBuffer(GL_LESS)", glReadBuffer, GL_LESS)
-check("glRenderMode(GL_SELECT) without a buffer", glRenderMode, GL_SELECT)
 
 # matrix stacks
 glMatrixMode(GL_MODELVIEW)
@@ -168,3 +167,5 @@ glEnable(GL_TEXTURE_ENV)
 glLineWidth(-2.0)
 first_read = error_name()
 print("two errors in a row, then reads:", first_read, error_name())
+# last, because Mesa 22 enters selection mode despite the error (and PyOpenGL cannot leave it)
+check("glRenderMode(GL_SELECT) without a buffer", glRenderMode, GL_SELECT)
