@@ -224,6 +224,18 @@ def test_stroke_character_draws_line_strips_then_translates(gl):
     assert gl.calls == [("glTranslatef", (float(np.float32(104.762)), 0.0, 0.0))]
 
 
+def test_stroke_join_dots_option(gl, monkeypatch):
+    from softgl.GLUT import window
+    monkeypatch.setitem(window._options, 518, 1)          # GLUT_STROKE_FONT_DRAW_JOIN_DOTS
+    F.glutStrokeCharacter(F.GLUT_STROKE_ROMAN, "!")
+    begins = [c[1][0] for c in gl.calls if c[0] == "glBegin"]
+    assert begins == [3, 0, 3, 0]                          # strip, its points, strip, points
+    assert len([c for c in gl.calls if c[0] == "glVertex2f"]) == 2 * (2 + 5)
+    gl.calls.clear()
+    F.glutStrokeString(F.GLUT_STROKE_ROMAN, "!")           # glutStrokeString draws no dots
+    assert [c[1][0] for c in gl.calls if c[0] == "glBegin"] == [3, 3]
+
+
 def test_stroke_string_newline(gl):
     F.glutStrokeString(F.GLUT_STROKE_MONO_ROMAN, "ab\nc\xff")
     moves = [c[1] for c in gl.calls if c[0] == "glTranslatef"]

@@ -472,3 +472,23 @@ def test_float_literals_round_once():
     # rounding via the nearest double (1 + 2**-24, a tie) would go to even (down).
     text = repr(1 + 2 ** -24) + "000000001"
     assert S.f32_literal(text) == np.nextafter(np.float32(1), np.float32(2))
+
+
+def test_normal_visualisation_option(recording, monkeypatch):
+    """glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS, 1): solids also draw GL_LINES from
+    each vertex to vertex + normal/4 in the complementary colour (freeglut)."""
+    from softgl.GLUT import window
+    monkeypatch.setitem(window._options, 517, 1)
+    recording.glGetFloatv = lambda pname: np.array([0.25, 0.5, 0.75, 1.0], np.float32)
+    S.glutSolidCube(2.0)
+    calls = recording.calls
+    colours = [c[1] for c in calls if c[0] == "glColor4f"]
+    assert colours == [(0.75, 0.5, 0.25, 1.0), (0.25, 0.5, 0.75, 1.0)]
+    assert calls[-3][0] == "glDrawArrays" and calls[-3][1] == (GL_LINES, 0, 48)
+    lines = S.normal_lines(S.cube_geometry(2.0))
+    g = S.cube_geometry(2.0)
+    assert np.array_equal(lines[0::2], g.vertices)
+    assert np.allclose(lines[1::2] - lines[0::2], g.normals / 4)
+    recording.calls.clear()
+    S.glutWireCube(2.0)                                  # wire shapes show no normals
+    assert not any(c[0] == "glColor4f" for c in recording.calls)

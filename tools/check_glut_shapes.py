@@ -123,9 +123,23 @@ def feedback(GL, np, draw, kind=None, n=2_000_000):
     return arr[:nz[-1] + 1] if len(nz) else arr[:0]
 
 
+def set_option(G, what, value):
+    """glutSetOption in freeglut and in softgl.GLUT (its window module's option table)."""
+    G.glutSetOption(what, value)
+    window = sys.modules.setdefault("softgl.GLUT.window", types.ModuleType("softgl.GLUT.window"))
+    if not hasattr(window, "_options"):
+        window._options = {}
+    window._options[what] = value
+
+
 def check_shapes(G, GL, np, lib, shapes, size):
     bad = 0
-    for label, fg_call, name, args in shape_cases(G, lib):
+    cases = shape_cases(G, lib)
+    normals = [(label + " +normals", fg, name, args) for label, fg, name, args in cases
+               if label.startswith(("SolidSphere 1", "SolidTeapot 0.7", "SolidCube 1.3",
+                                    "SolidCone", "WireTorus"))]
+    for label, fg_call, name, args in cases + normals:
+        set_option(G, 517, int(label.endswith("+normals")))   # GLUT_GEOMETRY_VISUALIZE_NORMALS
         mine = getattr(shapes, name)
         images, fbs = [], []
         for call in (fg_call, mine):
@@ -254,6 +268,13 @@ def check_fonts(G, GL, np, lib, fonts):
         a = stroke_grid(GL, np, lambda c: G.glutStrokeCharacter(fg_font, c))
         b = stroke_grid(GL, np, lambda c: fonts.glutStrokeCharacter(my_font, c))
         px = int(np.any(a != b, axis=-1).sum())
+        set_option(G, 518, 1)                                 # GLUT_STROKE_FONT_DRAW_JOIN_DOTS
+        GL.glPointSize(3)
+        a = stroke_grid(GL, np, lambda c: G.glutStrokeCharacter(fg_font, c))
+        b = stroke_grid(GL, np, lambda c: fonts.glutStrokeCharacter(my_font, c))
+        GL.glPointSize(1)
+        set_option(G, 518, 0)
+        px += int(np.any(a != b, axis=-1).sum())
         ta = stroke_text(GL, np, lambda s: G.glutStrokeString(fg_font, s))
         tb = stroke_text(GL, np, lambda s: fonts.glutStrokeString(my_font, s))
         text_px = int(np.any(ta != tb, axis=-1).sum())

@@ -244,14 +244,36 @@ def _draw_strips(gl, strips):
         gl.glEnd()
 
 
+_GLUT_STROKE_FONT_DRAW_JOIN_DOTS = 518
+_GL_POINTS = 0x0000
+
+
+def _join_dots():
+    """glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS) of softgl.GLUT (0 when not loaded)."""
+    import sys
+    options = getattr(sys.modules.get("softgl.GLUT.window"), "_options", None)
+    return int(options.get(_GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 0)) if isinstance(options, dict) \
+        else 0
+
+
 def glutStrokeCharacter(font, character):
-    """Draw one character at the origin as line strips, then glTranslatef(advance, 0, 0)."""
+    """Draw one character at the origin as line strips, then glTranslatef(advance, 0, 0).
+
+    With glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 1) every strip's vertices are also
+    drawn as GL_POINTS (freeglut; glutStrokeString does not)."""
     f = _font(font, "stroke", "glutStrokeCharacter")
     c = _char_code(character, "glutStrokeCharacter")
     if not 0 <= c < f.quantity or not f.present[c]:
         return
     gl = _gl()
-    _draw_strips(gl, f.strips[c])
+    dots = _join_dots()
+    for strip in f.strips[c]:
+        _draw_strips(gl, [strip])
+        if dots:
+            gl.glBegin(_GL_POINTS)
+            for x, y in strip:
+                gl.glVertex2f(x, y)
+            gl.glEnd()
     gl.glTranslatef(float(f.advance[c]), 0.0, 0.0)
 
 

@@ -171,10 +171,44 @@ class Geometry:
 _EMPTY = Geometry(np.zeros((0, 3), F32), np.zeros((0, 3), F32), [])
 
 
-def draw_geometry(geom):
-    """Draw `geom` as freeglut's fghDrawGeometry{Solid,Wire}11 do, with client arrays."""
+_GLUT_GEOMETRY_VISUALIZE_NORMALS = 517
+_GL_CURRENT_COLOR = 0x0B00
+
+
+def glut_option(what):
+    """A glutSetOption value of softgl.GLUT's window module (0 when it is not loaded)."""
+    import sys
+    window = sys.modules.get("softgl.GLUT.window")
+    options = getattr(window, "_options", None)
+    return int(options.get(what, 0)) if isinstance(options, dict) else 0
+
+
+def normal_lines(geom):
+    """freeglut's normal visualisation: a line from every vertex to vertex + normal / 4."""
+    tips = (geom.vertices + (geom.normals / F32(4)).astype(F32)).astype(F32)
+    return np.ascontiguousarray(np.stack([geom.vertices, tips], axis=1).reshape(-1, 3))
+
+
+def _draw_normals(gl, geom):
+    colour = np.asarray(gl.glGetFloatv(_GL_CURRENT_COLOR), np.float64).reshape(-1)[:4]
+    lines = normal_lines(geom)
+    gl.glColor4f(1 - colour[0], 1 - colour[1], 1 - colour[2], colour[3])
+    gl.glEnableClientState(_GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, _GL_FLOAT, 0, lines)
+    gl.glDrawArrays(_GL_LINES, 0, len(lines))
+    gl.glDisableClientState(_GL_VERTEX_ARRAY)
+    gl.glColor4f(*colour)
+
+
+def draw_geometry(geom, solid=None):
+    """Draw `geom` as freeglut's fghDrawGeometry{Solid,Wire}11 do, with client arrays.
+
+    Solid shapes also show their normals while glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS)
+    is on, as in freeglut."""
     if not geom.draws:
         return
+    if solid is None:
+        solid = geom.draws[0][1] in (_GL_TRIANGLES, _GL_TRIANGLE_STRIP)
     gl = _gl()
     gl.glEnableClientState(_GL_VERTEX_ARRAY)
     gl.glEnableClientState(_GL_NORMAL_ARRAY)
@@ -194,6 +228,8 @@ def draw_geometry(geom):
         gl.glDisableClientState(_GL_NORMAL_ARRAY)
         if geom.texcoords is not None:
             gl.glDisableClientState(_GL_TEXTURE_COORD_ARRAY)
+    if solid and glut_option(_GLUT_GEOMETRY_VISUALIZE_NORMALS):
+        _draw_normals(gl, geom)
 
 
 def _split(indices, n_parts, per_part, mode):
