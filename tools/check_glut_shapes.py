@@ -149,7 +149,8 @@ def check_shapes(G, GL, np, lib, shapes, size):
             images.append(read_rgba(GL, np, size))
             fbs.append(feedback(GL, np, lambda: call(*args)))
         diff = int(np.any(images[0] != images[1], axis=-1).sum())
-        same_fb = fbs[0].shape == fbs[1].shape and bool(np.array_equal(fbs[0], fbs[1], equal_nan=True))
+        same_fb = (fbs[0].shape == fbs[1].shape
+                   and bool(np.array_equal(fbs[0], fbs[1], equal_nan=True)))
         covered = int(np.any(images[0] != images[0][0, 0], axis=-1).sum())
         ok = diff == 0 and same_fb
         bad += not ok
@@ -176,7 +177,8 @@ BITMAP_FONTS = [("GLUT_BITMAP_8_BY_13", "fixed8x13"), ("GLUT_BITMAP_9_BY_15", "f
                 ("GLUT_BITMAP_HELVETICA_10", "helvetica10"),
                 ("GLUT_BITMAP_HELVETICA_12", "helvetica12"),
                 ("GLUT_BITMAP_HELVETICA_18", "helvetica18"),
-                ("GLUT_BITMAP_TIMES_ROMAN_10", "times10"), ("GLUT_BITMAP_TIMES_ROMAN_24", "times24")]
+                ("GLUT_BITMAP_TIMES_ROMAN_10", "times10"),
+                ("GLUT_BITMAP_TIMES_ROMAN_24", "times24")]
 STROKE_FONTS = [("GLUT_STROKE_ROMAN", "roman"), ("GLUT_STROKE_MONO_ROMAN", "mono_roman")]
 CELL = 32          # bitmap glyph grid: 16 x 16 cells, the origin at (8, 8) in each
 
