@@ -5,6 +5,10 @@ so the switches PyOpenGL programs set there live here too.
 """
 __version__ = "0.1.0"
 
+from softgl import _jit_cache as _jit_cache
+
+_jit_cache.install()          # before any kernel module is imported
+
 # PyOpenGL's global switches (OpenGL.ERROR_CHECKING etc.).  ERROR_CHECKING makes every
 # GL call that records an error raise softgl.error.GLError, as PyOpenGL does by default.
 ERROR_CHECKING = True
@@ -30,3 +34,11 @@ def offscreen(width, height, double=True, alpha=True, depth=True, stencil=True, 
                           depth=depth, stencil=stencil, accum=accum)
     context.make_current(ctx)
     return ctx
+
+
+def set_phong_shading(enabled=True, reflection="blinn"):
+    """softgl extension: light every fragment (Phong shading, interpolated normals) instead
+    of every vertex, for the current context; reflection "blinn" (GL's (n.h)^s) or
+    "phong" (Phong's (R.V)^s).  The same as glEnable(softgl.GL.SOFTGL_PHONG_SHADING)."""
+    from softgl.engine import phong
+    phong.set_phong_shading(enabled, reflection)

@@ -190,6 +190,14 @@ def glRenderMode(mode):
         hits = ctx.select_hits
         result = _write_hits(ctx, hits)
         ctx.select_hits = []
+    elif old == C.GL_FEEDBACK:
+        result = _write_feedback(ctx)
+    if mode == C.GL_FEEDBACK:
+        if ctx.feedback_buffer is None:
+            fail(GL_INVALID_OPERATION, glRenderMode, (mode,))
+            return 0
+        ctx.feedback_records = []
+        ctx.feedback_values = []
     if mode == C.GL_SELECT:
         if ctx.select_buffer is None:
             fail(GL_INVALID_OPERATION, glRenderMode, (mode,))
@@ -214,6 +222,22 @@ def _write_hits(ctx, hits):
     if overflow:
         return -1
     return SelectionRecords(hits)
+
+
+def _write_feedback(ctx):
+    """Copy the feedback stream into the buffer; the parsed records (or -1 on overflow)."""
+    vals = ctx.feedback_values
+    buf = ctx.feedback_buffer
+    size = np.asarray(buf).size
+    try:
+        np.asarray(buf).reshape(-1)[:min(len(vals), size)] = vals[:size]
+    except (TypeError, ValueError):
+        pass
+    records = list(ctx.feedback_records)
+    ctx.feedback_records, ctx.feedback_values = [], []
+    if len(vals) > size:
+        return -1
+    return records
 
 
 @command()
@@ -262,4 +286,6 @@ def glPopName():
 
 @command()
 def glPassThrough(token):
-    return None
+    ctx = _cx.get()
+    if ctx.state.render_mode == C.GL_FEEDBACK:
+        _sel.emit_pass_through(ctx, token)

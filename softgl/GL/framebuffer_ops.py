@@ -62,7 +62,7 @@ def glClear(mask):
         return
     if mask & C.GL_COLOR_BUFFER_BIT:
         bufs = fb.buffers_of(st.draw_buffer) or []
-        rgba = [int(np.floor(c * 255.0 + 0.5)) for c in st.color_clear_value]
+        rgba = [int(np.rint(np.float32(c) * np.float32(255.0))) for c in st.color_clear_value]
         if not fb.has_alpha:
             rgba[3] = 255
         wm = st.color_writemask
@@ -85,7 +85,7 @@ def glClear(mask):
             region = fb.stencil[y0:y1, x0:x1]
             region[...] = (region & ~wm & 0xFF) | (value & wm)
     if mask & C.GL_ACCUM_BUFFER_BIT and fb.has_accum:
-        fb.accum[y0:y1, x0:x1] = st.accum_clear_value
+        accumulation.clear(fb, (x0, y0, x1, y1), st.accum_clear_value)
 
 
 def _buffer_name_ok(ctx, name, op, args):

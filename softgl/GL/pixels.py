@@ -261,6 +261,15 @@ def _draw_fragments(ctx, rows, src_rows, cols, src_cols, image, const_rgba, z, z
                  crgba, *setup.target, setup.fsi, setup.fsf, setup.stipple, *setup.tex_args)
 
 
+def _non_render_pixels(ctx, token):
+    """Pixel rectangles in selection (a hit) and feedback (a token) mode draw nothing."""
+    from softgl.engine import selection
+    if ctx.state.render_mode == C.GL_FEEDBACK:
+        selection.emit_raster(ctx, token)
+    else:
+        selection.raster_hit(ctx)
+
+
 # ------------------------------------------------------------------ glBitmap
 @command()
 def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
@@ -272,7 +281,9 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
         return
     if not st.raster_valid:
         return
-    if width > 0 and height > 0 and bitmap is not None:
+    if st.render_mode != C.GL_RENDER:
+        _non_render_pixels(ctx, C.GL_BITMAP_TOKEN)
+    elif width > 0 and height > 0 and bitmap is not None:
         bits = PX.unpack_bitmap(st.unpack, width, height, bitmap)
         fb = ctx.framebuffer
         x0 = math.floor(st.raster_pos[0] - float(xorig))
@@ -309,6 +320,9 @@ def glDrawPixels(width, height, format, type, pixels):
         fail(GL_INVALID_OPERATION, glDrawPixels, (width, height, format, type))
         return
     if not st.raster_valid or width == 0 or height == 0:
+        return
+    if st.render_mode != C.GL_RENDER:
+        _non_render_pixels(ctx, C.GL_DRAW_PIXEL_TOKEN)
         return
     zx, zy = st.pixel_zoom
     sx0, sy0, sx1, sy1 = pipeline.scissor_rect(ctx)
@@ -479,6 +493,9 @@ def glCopyPixels(x, y, width, height, type):
         fail(GL_INVALID_OPERATION, glCopyPixels, (x, y, width, height, type))
         return
     if not st.raster_valid:
+        return
+    if st.render_mode != C.GL_RENDER:
+        _non_render_pixels(ctx, C.GL_COPY_PIXEL_TOKEN)
         return
     saved_transfer = dict(st.pixel_transfer)
     # the transfer operations apply once (§4.3.3): on reading; drawing sees them off

@@ -108,8 +108,9 @@ def glIsEnabled(cap):
 # kinds: B boolean, I integer, E enum, F float, N normalised float (colours, normals,
 # depth: linear to the integer range), M matrix
 def _float_to_int_normalized(v):
-    v = min(1.0, max(-1.0, float(v)))
-    return int(v * 2147483647.0) if v >= 0 else int(v * 2147483648.0)
+    """Mesa's conversion of a stored float32 to the integer range: trunc(c * (2^31 - 1))."""
+    v = min(1.0, max(-1.0, float(np.float32(v))))
+    return int(v * 2147483647.0)
 
 
 def _fb(ctx):

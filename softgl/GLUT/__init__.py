@@ -8,11 +8,5 @@ from softgl.GLUT.window import *  # noqa: F401,F403
 from softgl.GLUT.window import (configure, reset, glutInit, glutMainLoop,  # noqa: F401
                                 glutMainLoopEvent, glutLeaveMainLoop)
 from softgl.GLUT.menus import *  # noqa: F401,F403
-try:                                     # the fonts and shapes modules
-    from softgl.GLUT.fonts import *  # noqa: F401,F403
-except ImportError:
-    pass
-try:
-    from softgl.GLUT.shapes import *  # noqa: F401,F403
-except ImportError:
-    pass
+from softgl.GLUT.fonts import *  # noqa: F401,F403
+from softgl.GLUT.shapes import *  # noqa: F401,F403

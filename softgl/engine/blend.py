@@ -1,7 +1,8 @@
 """The last per-fragment operations of §4.1: blending, dithering, logic op, colour mask, write.
 
 Fragment colours arrive as float32 RGBA in [0, 1] (clamped by the caller); the colour
-buffers are RGBA8.  Conversion to 8 bits rounds to nearest, as Mesa's unorm conversion does.
+buffers are RGBA8.  Conversion to 8 bits rounds to nearest even in float32, as llvmpipe's
+unorm conversion does.
 Dithering (GL_DITHER) is the identity here: Mesa's gallium drivers do not dither 8-bit
 buffers either, and the images must stay comparable with theirs.
 """
@@ -15,12 +16,13 @@ _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
 @njit(inline="always", **_JIT)
 def to_unorm8(c):
-    """[0, 1] float -> 0..255, round to nearest (the value is clamped first)."""
+    """[0, 1] float -> 0..255 as llvmpipe converts: c * 255 in float32, rounded to nearest
+    even (so 0.3 -> 76.5 -> 76); the value is clamped first."""
     if c <= 0.0:
         return 0
     if c >= 1.0:
         return 255
-    return int(c * 255.0 + 0.5)
+    return int(np.rint(np.float32(c) * np.float32(255.0)))
 
 
 @njit(inline="always", **_JIT)

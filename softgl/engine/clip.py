@@ -85,6 +85,97 @@ def _new_vertex(a, b, t, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, 
 
 
 @njit(**_JIT)
+def _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided, d, nclip, neye,
+               nvar, nback, nd, nv):
+    """Sutherland-Hodgman: clip the polygon poly[:count] (vertex indices; >= N are new
+    vertices) against every plane whose bit is set in allc.  New vertices are written from
+    index nv of the n* arrays.  Returns (count, nv)."""
+    N = clip.shape[0]
+    for k in range(d.shape[1]):
+        if not (allc >> k) & 1:
+            continue
+        nt = 0
+        for e in range(count):
+            a = poly[e]
+            b = poly[(e + 1) % count]
+            da = d[a, k] if a < N else nd[a - N, k]
+            db = d[b, k] if b < N else nd[b - N, k]
+            ina = da >= 0.0
+            inb = db >= 0.0
+            if ina:
+                tmp[nt] = a
+                nt += 1
+            if ina != inb:
+                # new vertex on the plane; interpolate from the inside end for symmetry
+                if ina:
+                    _new_vertex(a, b, da / (da - db), clip, eye, var, back, d, nclip, neye,
+                                nvar, nback, nd, nv, two_sided)
+                else:
+                    _new_vertex(b, a, db / (db - da), clip, eye, var, back, d, nclip, neye,
+                                nvar, nback, nd, nv, two_sided)
+                nd[nv, k] = 0.0
+                tmp[nt] = N + nv
+                nv += 1
+                nt += 1
+        count = nt
+        for e in range(count):
+            poly[e] = tmp[e]
+        if count < 3:
+            return count, nv
+    return count, nv
+
+
+@njit(**_JIT)
+def clip_loops(clip, eye, var, back, two_sided, loops, starts, d, codes):
+    """Clip whole polygons (vertex indices loops[starts[i]:starts[i + 1]]) for feedback:
+    returns (out_loops, out_starts, source, nclip, neye, nvar, nback)."""
+    N = clip.shape[0]
+    P = starts.shape[0] - 1
+    m = d.shape[1]
+    maxn = 3
+    for p in range(P):
+        maxn = max(maxn, starts[p + 1] - starts[p])
+    cap_v = (maxn + 2) * 2 * m * P + 1
+    nclip = np.empty((cap_v, 4), np.float64)
+    neye = np.empty((cap_v, 4), np.float64)
+    nvar = np.empty((cap_v, var.shape[1]), np.float32)
+    nback = np.empty((cap_v if two_sided else 1, back.shape[1]), np.float32)
+    nd = np.empty((cap_v, m), np.float64)
+    out = np.empty(P * (maxn + m + 1), np.int64)
+    out_starts = np.zeros(P + 1, np.int64)
+    source = np.empty(P, np.int64)
+    poly = np.empty(maxn + m + 1, np.int64)
+    tmp = np.empty(maxn + m + 1, np.int64)
+    nv = 0
+    no = 0
+    np_ = 0
+    for p in range(P):
+        count = starts[p + 1] - starts[p]
+        allc = 0
+        andc = -1
+        for e in range(count):
+            v = loops[starts[p] + e]
+            poly[e] = v
+            allc |= codes[v]
+            andc &= codes[v]
+        if count < 3 or andc != 0:
+            continue
+        if allc != 0:
+            count, nv = _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided, d,
+                                   nclip, neye, nvar, nback, nd, nv)
+        if count < 3:
+            continue
+        for e in range(count):
+            out[no + e] = poly[e]
+        no += count
+        source[np_] = p
+        np_ += 1
+        out_starts[np_] = no
+    return (out[:no], out_starts[:np_ + 1], source[:np_], nclip[:nv], neye[:nv], nvar[:nv],
+            nback[:nv if two_sided else 1])
+
+
+@njit(**_JIT)
 def clip_polygons(clip, eye, var, back, two_sided, tris, d, codes):
     """Clip triangles against every plane of d.
 
@@ -125,41 +216,9 @@ def clip_polygons(clip, eye, var, back, two_sided, tris, d, codes):
             no += 1
             continue
         poly[0], poly[1], poly[2] = tris[t, 0], tris[t, 1], tris[t, 2]
-        count = 3
         allc = codes[tris[t, 0]] | codes[tris[t, 1]] | codes[tris[t, 2]]
-        for k in range(m):
-            if not (allc >> k) & 1:
-                continue
-            nt = 0
-            for e in range(count):
-                a = poly[e]
-                b = poly[(e + 1) % count]
-                da = d[a, k] if a < N else nd[a - N, k]
-                db = d[b, k] if b < N else nd[b - N, k]
-                ina = da >= 0.0
-                inb = db >= 0.0
-                if ina:
-                    tmp[nt] = a
-                    nt += 1
-                if ina != inb:
-                    # new vertex on the plane; interpolate from the inside end for symmetry
-                    if ina:
-                        tt = da / (da - db)
-                        _new_vertex(a, b, tt, clip, eye, var, back, d, nclip, neye, nvar,
-                                    nback, nd, nv, two_sided)
-                    else:
-                        tt = db / (db - da)
-                        _new_vertex(b, a, tt, clip, eye, var, back, d, nclip, neye, nvar,
-                                    nback, nd, nv, two_sided)
-                    nd[nv, k] = 0.0
-                    tmp[nt] = N + nv
-                    nv += 1
-                    nt += 1
-            count = nt
-            for e in range(count):
-                poly[e] = tmp[e]
-            if count < 3:
-                break
+        count, nv = _clip_loop(poly, 3, allc, tmp, clip, eye, var, back, two_sided, d, nclip,
+                               neye, nvar, nback, nd, nv)
         for e in range(1, count - 1):
             out[no, 0], out[no, 1], out[no, 2] = poly[0], poly[e], poly[e + 1]
             source[no] = t

@@ -61,6 +61,8 @@ class Context:
         self.select_size = 0
         self.feedback_buffer = None
         self.feedback_type = 0
+        self.feedback_records = []         # parsed records, as PyOpenGL returns them
+        self.feedback_values = []          # the raw float stream of the feedback buffer
         self.name_stack = []
         self.select_hits = []
         self.select_overflow = False
