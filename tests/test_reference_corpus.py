@@ -53,8 +53,10 @@ def test_reference_is_current(name):
     if case["size"]:
         assert [case["width"], case["height"]] == case["size"]
     assert case["width"] <= 256 and case["height"] <= 256, "keep test programs small"
-    calibration = case["calibration"]
-    assert 0.0 <= calibration["frac_diff"] <= 1.0 and 0.0 <= calibration["frac_unmatched"] <= 1.0
+    calibration = case["calibration"]        # None: "calibrate=no", the floors apply
+    if calibration is not None:
+        assert 0.0 <= calibration["frac_diff"] <= 1.0
+        assert 0.0 <= calibration["frac_unmatched"] <= 1.0
     assert image.std() > 0, "a blank reference tests nothing"
 
 

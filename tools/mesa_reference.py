@@ -13,6 +13,8 @@ the first 30 lines sets the capture:
 
     # reference: frames=3 size=128x128 timeout=60      (image case; all keys optional)
     # reference: text                                  (the case is the program's stdout)
+    # reference: calibrate=no       (no softpipe run: the fixed tolerance floors apply; for
+                                     programs softpipe cannot run, e.g. front-buffer drawing)
 
 Each program is a plain PyOpenGL + GLUT program.  It runs in a child process on Mesa
 (llvmpipe, then softpipe for calibration) with GLUT's main loop taken over; softgl's launcher
@@ -92,13 +94,15 @@ def parse_size(text):
 def case_from_program(path, name):
     """A case description (dict) for one program file."""
     header = parse_reference_header(path) or {}
-    unknown = set(header) - {"frames", "size", "text", "timeout"}
+    unknown = set(header) - {"frames", "size", "text", "timeout", "calibrate"}
     if unknown:
         raise ValueError("%s: unknown reference option(s) %s" % (path, sorted(unknown)))
     frames = int(header.get("frames", 1))
     if frames < 1:
         raise ValueError("%s: frames must be >= 1" % path)
     size = parse_size(header["size"]) if "size" in header else None
+    if header.get("calibrate", "yes") not in ("yes", "no"):
+        raise ValueError("%s: calibrate must be yes or no" % path)
     return {
         "name": name,
         "path": Path(path),
@@ -106,6 +110,7 @@ def case_from_program(path, name):
         "frames": frames,
         "size": size,
         "timeout": float(header.get("timeout", DEFAULT_TIMEOUT)),
+        "calibrate": header.get("calibrate", "yes") == "yes",
     }
 
 
@@ -453,6 +458,7 @@ def load_imagecompare():
 
 def generate_case(case, out_dir, calibrate, imagecompare):
     """Render one case; return its calibration.json entry."""
+    calibrate = calibrate and case["calibrate"]
     entry = {
         "program": case["path"].resolve().relative_to(mesa_common.PROJECT_ROOT).as_posix(),
         "sha256": file_sha256(case["path"]),
@@ -488,6 +494,8 @@ def generate_case(case, out_dir, calibrate, imagecompare):
         entry["width"], entry["height"] = int(reference.shape[1]), int(reference.shape[0])
         if calibrate:
             entry["calibration"] = imagecompare.image_metrics(images["softpipe"], reference)
+        elif not case["calibrate"]:
+            entry["calibration"] = None
         return entry
 
 
@@ -536,13 +544,15 @@ def main(argv=None):
             failures.append(case["name"])
             print("[%d/%d] %-30s FAILED\n%s" % (index, len(selected), case["name"], problem))
             continue
-        if args.no_calibrate and "calibration" in calibration.get(case["name"], {}):
+        if (args.no_calibrate and case["calibrate"]
+                and "calibration" in calibration.get(case["name"], {})):
             entry["calibration"] = calibration[case["name"]]["calibration"]
         calibration[case["name"]] = entry
         cal = entry.get("calibration")
         summary = ("diff>8 %.4f  unmatched %.4f  psnr %s" % (
             cal["frac_diff"], cal["frac_unmatched"],
-            "inf" if cal["psnr"] is None else "%.1f" % cal["psnr"])) if cal else entry["kind"]
+            "inf" if cal["psnr"] is None else "%.1f" % cal["psnr"])) if cal else (
+            entry["kind"] + ("" if case["calibrate"] else " (not calibrated)"))
         print("[%d/%d] %-30s %5.1fs  %s" % (index, len(selected), case["name"],
                                              time.time() - t0, summary))
         sys.stdout.flush()
