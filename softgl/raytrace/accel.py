@@ -20,6 +20,7 @@ from numba import njit
 from .geometry import INF, MAYBE_TRANSPARENT, NO_SHADOW, nearest_hit, prim_hits, prim_inside
 
 jit = njit(cache=True, error_model="numpy", nogil=True)
+jit_inline = njit(cache=True, error_model="numpy", nogil=True, inline="always")
 
 # CSG node types
 CSG_LEAF, CSG_UNION, CSG_INTERSECTION, CSG_MERGE = 0, 1, 2, 3
@@ -33,7 +34,14 @@ N_STATS = 12
 
 BVH_BINS = 16
 BVH_LEAF = 4
-STACK = 64
+STACK = 128
+
+# layout of the per-thread int64 work array iw
+IW_STACK = 0                    # BVH traversal stack (STACK entries)
+IW_REG = IW_STACK + STACK       # area-light region stack (64 x 5)
+IW_CURL = IW_REG + 64 * 5       # interior list of the ray being shaded (8)
+IW_CACHE = IW_CURL + 8          # shadow cache: 2 x number of lights
+IW_SIZE = IW_CACHE              # plus 2 * lights
 
 
 # ---------------------------------------------------------------------- CSG
@@ -115,17 +123,15 @@ def csg_hit(ci, ck, ct, pi, pf, tree, ox, oy, oz, dx, dy, dz, tmin, tmax):
 
 
 @jit
-def object_hit(S, j, ox, oy, oz, dx, dy, dz, tmin, tmax):
+def object_hit(pi, pf, refs, ci, ck, ct, j, ox, oy, oz, dx, dy, dz, tmin, tmax):
     """Nearest hit of scene object j: (t, prim, surface); prim -1 if none."""
-    pi = S[0]
-    pf = S[1]
-    ref = S[2][j]
+    ref = refs[j]
     if ref >= 0:
         t, s = nearest_hit(pi, pf, ref, ox, oy, oz, dx, dy, dz, tmin, tmax)
         if t < tmax:
             return t, ref, s
         return INF, -1, 0
-    return csg_hit(S[9], S[10], S[11], pi, pf, -ref - 1, ox, oy, oz, dx, dy, dz, tmin, tmax)
+    return csg_hit(ci, ck, ct, pi, pf, -ref - 1, ox, oy, oz, dx, dy, dz, tmin, tmax)
 
 
 # ---------------------------------------------------------------------- BVH build
@@ -321,14 +327,14 @@ def build_bvh(bmin, bmax):
 
 @njit(cache=True, error_model="numpy")
 def build_grid(bmin, bmax, density):
-    """Uniform grid over boxes: (origin+cell size (6,), resolution (3,), cell_start, items).
+    """Uniform grid over boxes: (origin, cell size, resolution (9,), cell_start, items).
 
     About ``density`` cells per object, shaped after the scene's extent."""
     n = bmin.shape[0]
-    info = np.zeros(6)
+    info = np.zeros(9)
     res = np.ones(3, np.int64)
     if n == 0:
-        return info, res, np.zeros(2, np.int64), np.zeros(0, np.int32)
+        return info, np.zeros(2, np.int64), np.zeros(0, np.int32)
     lo = np.empty(3)
     hi = np.empty(3)
     for a in range(3):
@@ -350,6 +356,7 @@ def build_grid(bmin, bmax, density):
     for a in range(3):
         info[a] = lo[a]
         info[3 + a] = ext[a] / res[a]
+        info[6 + a] = res[a]
     ncell = res[0] * res[1] * res[2]
     counts = np.zeros(ncell + 1, np.int64)
     for pass_ in range(2):
@@ -379,12 +386,12 @@ def build_grid(bmin, bmax, density):
                         else:
                             items[fill[cidx]] = it
                             fill[cidx] += 1
-    return info, res, counts, items
+    return info, counts, items
 
 
 # ---------------------------------------------------------------------- traversal
 
-@jit
+@jit_inline
 def _ray_box(nb, k, ox, oy, oz, ix, iy, iz, tmin, tmax):
     t0 = (nb[k, 0] - ox) * ix
     t1 = (nb[k, 3] - ox) * ix
@@ -403,7 +410,7 @@ def _ray_box(nb, k, ox, oy, oz, ix, iy, iz, tmin, tmax):
     return lo <= hi * 1.0000000000001 + 1e-300
 
 
-@jit
+@jit_inline
 def _inv(d):
     if d == 0.0:
         return 1e300
@@ -411,74 +418,98 @@ def _inv(d):
 
 
 @jit
-def scene_hit(S, ox, oy, oz, dx, dy, dz, tmin, tmax, stats):
-    """Nearest surface along the ray in (tmin, tmax): (t, prim, surface), prim -1 = miss."""
+def _bvh_query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ox, oy, oz, dx, dy, dz,
+               tmin, tmax, shadow, iw, stats):
+    """BVH walk: nearest hit in (tmin, tmax).  With ``shadow`` no_shadow objects are
+    skipped and the walk stops at the first opaque hit (returned with surface -2)."""
     best = tmax
     bp = -1
     bs = 0
-    unb = S[3]
     for q in range(unb.shape[0]):
-        t, p, s = object_hit(S, unb[q], ox, oy, oz, dx, dy, dz, tmin, best)
+        t, p, s = object_hit(pi, pf, refs, ci, ck, ct, unb[q], ox, oy, oz, dx, dy, dz, tmin, best)
         stats[ST_TESTS] += 1
         if p >= 0 and t < best:
+            if shadow:
+                if pi[p, 2] & NO_SHADOW:
+                    continue
+                if (pi[p, 2] & MAYBE_TRANSPARENT) == 0:
+                    return t, p, -2
             best = t
             bp = p
             bs = s
-    if S[12][0] == 0:
-        nb = S[4]
-        if nb.shape[0] == 0:
-            return best, bp, bs
-        ni = S[5]
-        order = S[6]
-        ix = _inv(dx)
-        iy = _inv(dy)
-        iz = _inv(dz)
-        stack = np.empty(STACK, np.int64)
-        sp = 0
-        stack[0] = 0
-        sp = 1
-        while sp > 0:
-            sp -= 1
-            node = stack[sp]
-            stats[ST_NODES] += 1
-            if not _ray_box(nb, node, ox, oy, oz, ix, iy, iz, tmin, best):
-                continue
-            cnt = ni[node, 1]
-            if cnt > 0:
-                first = ni[node, 0]
-                for q in range(first, first + cnt):
-                    t, p, s = object_hit(S, order[q], ox, oy, oz, dx, dy, dz, tmin, best)
-                    stats[ST_TESTS] += 1
-                    if p >= 0 and t < best:
-                        best = t
-                        bp = p
-                        bs = s
-            else:
-                ax = ni[node, 2]
-                d = dx if ax == 0 else (dy if ax == 1 else dz)
-                if sp + 2 > STACK:
-                    continue
-                if d < 0.0:
-                    stack[sp] = node + 1
-                    stack[sp + 1] = ni[node, 0]
-                else:
-                    stack[sp] = ni[node, 0]
-                    stack[sp + 1] = node + 1
-                sp += 2
+    if nb.shape[0] == 0:
         return best, bp, bs
-    return _grid_walk(S, ox, oy, oz, dx, dy, dz, tmin, best, bp, bs, False, stats)
+    ix = _inv(dx)
+    iy = _inv(dy)
+    iz = _inv(dz)
+    iw[IW_STACK] = 0
+    sp = 1
+    while sp > 0:
+        sp -= 1
+        node = iw[IW_STACK + sp]
+        stats[ST_NODES] += 1
+        if not _ray_box(nb, node, ox, oy, oz, ix, iy, iz, tmin, best):
+            continue
+        cnt = ni[node, 1]
+        if cnt > 0:
+            first = ni[node, 0]
+            for q in range(first, first + cnt):
+                ref = refs[order[q]]
+                stats[ST_TESTS] += 1
+                if ref >= 0:
+                    t, s = nearest_hit(pi, pf, ref, ox, oy, oz, dx, dy, dz, tmin, best)
+                    p = ref if t < best else -1
+                else:
+                    t, p, s = csg_hit(ci, ck, ct, pi, pf, -ref - 1, ox, oy, oz, dx, dy, dz,
+                                      tmin, best)
+                if p >= 0 and t < best:
+                    if shadow:
+                        if pi[p, 2] & NO_SHADOW:
+                            continue
+                        if (pi[p, 2] & MAYBE_TRANSPARENT) == 0:
+                            return t, p, -2
+                    best = t
+                    bp = p
+                    bs = s
+        else:
+            if sp + 2 > STACK:
+                continue
+            ax = ni[node, 2]
+            d = dx if ax == 0 else (dy if ax == 1 else dz)
+            if d < 0.0:
+                iw[IW_STACK + sp] = node + 1
+                iw[IW_STACK + sp + 1] = ni[node, 0]
+            else:
+                iw[IW_STACK + sp] = ni[node, 0]
+                iw[IW_STACK + sp + 1] = node + 1
+            sp += 2
+    return best, bp, bs
 
 
 @jit
-def _grid_walk(S, ox, oy, oz, dx, dy, dz, tmin, best, bp, bs, shadow, stats):
-    """Amanatides–Woo walk through the uniform grid.  With ``shadow`` it returns at the
-    first opaque, shadow-casting hit (prim, surface = -2)."""
-    info = S[13]
-    res = S[14]
-    cstart = S[15]
-    items = S[16]
+def _grid_query(pi, pf, refs, ci, ck, ct, unb, info, cstart, items, ox, oy, oz,
+                dx, dy, dz, tmin, tmax, shadow, stats):
+    """Amanatides–Woo walk through the uniform grid (same contract as _bvh_query)."""
+    best = tmax
+    bp = -1
+    bs = 0
+    for q in range(unb.shape[0]):
+        t, p, s = object_hit(pi, pf, refs, ci, ck, ct, unb[q], ox, oy, oz, dx, dy, dz, tmin, best)
+        stats[ST_TESTS] += 1
+        if p >= 0 and t < best:
+            if shadow:
+                if pi[p, 2] & NO_SHADOW:
+                    continue
+                if (pi[p, 2] & MAYBE_TRANSPARENT) == 0:
+                    return t, p, -2
+            best = t
+            bp = p
+            bs = s
     if items.shape[0] == 0:
         return best, bp, bs
+    r0 = int(info[6])
+    r1 = int(info[7])
+    r2 = int(info[8])
     ix = _inv(dx)
     iy = _inv(dy)
     iz = _inv(dz)
@@ -489,7 +520,7 @@ def _grid_walk(S, ox, oy, oz, dx, dy, dz, tmin, best, bp, bs, shadow, stats):
         o = ox if a == 0 else (oy if a == 1 else oz)
         iv = ix if a == 0 else (iy if a == 1 else iz)
         lo = info[a]
-        hi = info[a] + info[3 + a] * res[a]
+        hi = info[a] + info[3 + a] * info[6 + a]
         ta = (lo - o) * iv
         tb = (hi - o) * iv
         if ta > tb:
@@ -501,34 +532,35 @@ def _grid_walk(S, ox, oy, oz, dx, dy, dz, tmin, best, bp, bs, shadow, stats):
     px = ox + t0 * dx
     py = oy + t0 * dy
     pz = oz + t0 * dz
-    cx = min(res[0] - 1, max(0, int((px - info[0]) / info[3])))
-    cy = min(res[1] - 1, max(0, int((py - info[1]) / info[4])))
-    cz = min(res[2] - 1, max(0, int((pz - info[2]) / info[5])))
+    cx = min(r0 - 1, max(0, int((px - info[0]) / info[3])))
+    cy = min(r1 - 1, max(0, int((py - info[1]) / info[4])))
+    cz = min(r2 - 1, max(0, int((pz - info[2]) / info[5])))
     stepx = 1 if dx > 0.0 else -1
     stepy = 1 if dy > 0.0 else -1
     stepz = 1 if dz > 0.0 else -1
-    nbx = info[0] + (cx + (1 if stepx > 0 else 0)) * info[3]
-    nby = info[1] + (cy + (1 if stepy > 0 else 0)) * info[4]
-    nbz = info[2] + (cz + (1 if stepz > 0 else 0)) * info[5]
-    tmx = (nbx - ox) * ix if dx != 0.0 else INF
-    tmy = (nby - oy) * iy if dy != 0.0 else INF
-    tmz = (nbz - oz) * iz if dz != 0.0 else INF
+    tmx = (info[0] + (cx + (1 if stepx > 0 else 0)) * info[3] - ox) * ix if dx != 0.0 else INF
+    tmy = (info[1] + (cy + (1 if stepy > 0 else 0)) * info[4] - oy) * iy if dy != 0.0 else INF
+    tmz = (info[2] + (cz + (1 if stepz > 0 else 0)) * info[5] - oz) * iz if dz != 0.0 else INF
     tdx = abs(info[3] * ix) if dx != 0.0 else INF
     tdy = abs(info[4] * iy) if dy != 0.0 else INF
     tdz = abs(info[5] * iz) if dz != 0.0 else INF
-    pi = S[0]
     while True:
         stats[ST_NODES] += 1
-        cidx = (cz * res[1] + cy) * res[0] + cx
+        cidx = (cz * r1 + cy) * r0 + cx
         for q in range(cstart[cidx], cstart[cidx + 1]):
-            j = items[q]
-            t, p, s = object_hit(S, j, ox, oy, oz, dx, dy, dz, tmin, best)
+            ref = refs[items[q]]
             stats[ST_TESTS] += 1
+            if ref >= 0:
+                t, s = nearest_hit(pi, pf, ref, ox, oy, oz, dx, dy, dz, tmin, best)
+                p = ref if t < best else -1
+            else:
+                t, p, s = csg_hit(ci, ck, ct, pi, pf, -ref - 1, ox, oy, oz, dx, dy, dz, tmin, best)
             if p >= 0 and t < best:
-                if shadow and (pi[p, 2] & NO_SHADOW) == 0 and (pi[p, 2] & MAYBE_TRANSPARENT) == 0:
-                    return t, p, -2
-                if shadow and (pi[p, 2] & NO_SHADOW) != 0:
-                    continue
+                if shadow:
+                    if pi[p, 2] & NO_SHADOW:
+                        continue
+                    if (pi[p, 2] & MAYBE_TRANSPARENT) == 0:
+                        return t, p, -2
                 best = t
                 bp = p
                 bs = s
@@ -537,94 +569,50 @@ def _grid_walk(S, ox, oy, oz, dx, dy, dz, tmin, best, bp, bs, shadow, stats):
             break
         if tmx <= tmy and tmx <= tmz:
             cx += stepx
-            if cx < 0 or cx >= res[0]:
+            if cx < 0 or cx >= r0:
                 break
             tmx += tdx
         elif tmy <= tmz:
             cy += stepy
-            if cy < 0 or cy >= res[1]:
+            if cy < 0 or cy >= r1:
                 break
             tmy += tdy
         else:
             cz += stepz
-            if cz < 0 or cz >= res[2]:
+            if cz < 0 or cz >= r2:
                 break
             tmz += tdz
     return best, bp, bs
 
 
-@jit
-def _shadow_object(S, j, ox, oy, oz, dx, dy, dz, tmin, best):
-    """Like object_hit, but a no_shadow primitive never blocks."""
-    t, p, s = object_hit(S, j, ox, oy, oz, dx, dy, dz, tmin, best)
-    if p >= 0 and (S[0][p, 2] & NO_SHADOW) != 0:
-        return INF, -1, 0
-    return t, p, s
+@njit(cache=True, error_model="numpy", nogil=True, inline="always")
+def query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, O, D,
+          tmin, tmax, shadow, iw, stats):
+    """Scene query on explicit arrays: the grid if it has items, else the BVH.
+    O and D are (x, y, z) tuples; see scene_hit / shadow_hit for the result."""
+    ox, oy, oz = O
+    dx, dy, dz = D
+    if gitems.shape[0] == 0:
+        return _bvh_query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order,
+                          ox, oy, oz, dx, dy, dz, tmin, tmax, shadow, iw, stats)
+    return _grid_query(pi, pf, refs, ci, ck, ct, unb, ginfo, gstart, gitems,
+                       ox, oy, oz, dx, dy, dz, tmin, tmax, shadow, stats)
 
 
-@jit
-def shadow_hit(S, ox, oy, oz, dx, dy, dz, tmin, tmax, stats):
-    """Shadow query in (tmin, tmax): returns (t, prim, code): code -2 = blocked by an
-    opaque object (found in any order), else the nearest possibly transparent hit
-    (prim -1 if none)."""
-    pi = S[0]
-    best = tmax
-    bp = -1
-    bs = 0
-    unb = S[3]
-    for q in range(unb.shape[0]):
-        t, p, s = _shadow_object(S, unb[q], ox, oy, oz, dx, dy, dz, tmin, best)
-        stats[ST_TESTS] += 1
-        if p >= 0 and t < best:
-            if (pi[p, 2] & MAYBE_TRANSPARENT) == 0:
-                return t, p, -2
-            best = t
-            bp = p
-            bs = s
-    if S[12][0] == 0:
-        nb = S[4]
-        if nb.shape[0] == 0:
-            return best, bp, bs
-        ni = S[5]
-        order = S[6]
-        ix = _inv(dx)
-        iy = _inv(dy)
-        iz = _inv(dz)
-        stack = np.empty(STACK, np.int64)
-        stack[0] = 0
-        sp = 1
-        while sp > 0:
-            sp -= 1
-            node = stack[sp]
-            stats[ST_NODES] += 1
-            if not _ray_box(nb, node, ox, oy, oz, ix, iy, iz, tmin, best):
-                continue
-            cnt = ni[node, 1]
-            if cnt > 0:
-                first = ni[node, 0]
-                for q in range(first, first + cnt):
-                    t, p, s = _shadow_object(S, order[q], ox, oy, oz, dx, dy, dz, tmin, best)
-                    stats[ST_TESTS] += 1
-                    if p >= 0 and t < best:
-                        if (pi[p, 2] & MAYBE_TRANSPARENT) == 0:
-                            return t, p, -2
-                        best = t
-                        bp = p
-                        bs = s
-            else:
-                if sp + 2 > STACK:
-                    continue
-                ax = ni[node, 2]
-                d = dx if ax == 0 else (dy if ax == 1 else dz)
-                if d < 0.0:
-                    stack[sp] = node + 1
-                    stack[sp + 1] = ni[node, 0]
-                else:
-                    stack[sp] = ni[node, 0]
-                    stack[sp + 1] = node + 1
-                sp += 2
-        return best, bp, bs
-    return _grid_walk(S, ox, oy, oz, dx, dy, dz, tmin, best, bp, bs, True, stats)
+@njit(cache=True, error_model="numpy", nogil=True)
+def scene_hit(S, O, D, tmin, tmax, iw, stats):
+    """Nearest surface along the ray in (tmin, tmax): (t, prim, surface), prim -1 = miss."""
+    return query(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], S[8], S[9], S[10], S[11],
+                 S[12], O, D, tmin, tmax, False, iw, stats)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def shadow_hit(S, O, D, tmin, tmax, iw, stats):
+    """Shadow query in (tmin, tmax): (t, prim, code); code -2 = blocked by an opaque
+    object (found in any order), else the nearest possibly transparent hit (prim -1:
+    the light is visible)."""
+    return query(S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], S[8], S[9], S[10], S[11],
+                 S[12], O, D, tmin, tmax, True, iw, stats)
 
 
 @njit(cache=True)
@@ -634,9 +622,11 @@ def hits_for_rays(S, origins, directions, tmin, tmax):
     ts = np.full(m, np.inf)
     ps = np.full(m, -1, np.int64)
     stats = np.zeros(N_STATS, np.int64)
+    iw = np.empty(IW_SIZE, np.int64)
     for r in range(m):
-        t, p, s = scene_hit(S, origins[r, 0], origins[r, 1], origins[r, 2],
-                            directions[r, 0], directions[r, 1], directions[r, 2], tmin, tmax, stats)
+        t, p, s = scene_hit(S, (origins[r, 0], origins[r, 1], origins[r, 2]),
+                            (directions[r, 0], directions[r, 1], directions[r, 2]), tmin, tmax,
+                            iw, stats)
         if p >= 0:
             ts[r] = t
             ps[r] = p

@@ -1,15 +1,15 @@
 """Flatten a parsed scene (model.py) into the NumPy arrays the compiled kernels read.
 
-Layout of the kernel tuple ``S`` (indices used by accel.py and shading.py):
+Layout of the kernel tuple ``S`` (FlatScene.kernel_tuple):
  0 prim_i (N, 5) int64   type, texture, flags, interior, CSG leaf node (-1)
  1 prim_f (N, 36)        geometry (0..23) and world-to-object matrix (24..35)
  2 obj_ref (K,)          object -> primitive (>= 0) or CSG tree -(t + 1)
- 3 unbounded (U,)        objects outside the hierarchy (planes, inverted shapes)
- 4..6 BVH nodes, node info, item order   7, 8 unused
- 9..11 CSG nodes, children, trees        12 accel kind (0 BVH, 1 grid)
- 13..16 grid info, resolution, cell starts, cell items
- 17 tex_i  18 tex_f  19 colour maps  20 image texels  21 image info
- 22 interiors  23 lights  24 settings  25 noise permutation
+ 3..5 CSG nodes, children, trees
+ 6 unbounded (U,)        objects outside the hierarchy (planes, inverted shapes)
+ 7..9 BVH node bounds, node info, item order (empty when the grid is used)
+ 10..12 grid origin/cell/resolution, cell starts, cell items (empty with the BVH)
+ 13 tex_i  14 tex_f  15 colour maps  16 image texels  17 image info
+ 18 interiors  19 lights  20 settings  21 noise permutation
 """
 from __future__ import annotations
 
@@ -576,27 +576,22 @@ class FlatScene:
                 order = self.bounded_idx[order] if len(order) else order.astype(np.int64)
                 self._accel[kind] = (nb, ni, order.astype(np.int64))
             else:
-                info, res, cstart, items = build_grid(self.obj_lo, self.obj_hi, 4.0)
+                info, cstart, items = build_grid(self.obj_lo, self.obj_hi, 4.0)
                 items = self.bounded_idx[items].astype(np.int32) if len(items) else items
-                self._accel[kind] = (info, res, cstart, items)
+                self._accel[kind] = (info, cstart, items)
             self.build_seconds[kind] = time.perf_counter() - t0
         return self._accel[kind]
 
     def kernel_tuple(self, kind="bvh"):
+        """The 22 arrays the kernels take, in the order of the module docstring."""
         acc = self.acceleration(kind)
-        empty_f6 = np.zeros((0, 6))
-        empty_i3 = np.zeros((0, 3), np.int32)
         if kind == "bvh":
             nb, ni, order = acc
-            grid = (np.zeros(6), np.ones(3, np.int64), np.zeros(2, np.int64), np.zeros(0, np.int32))
-            code = np.zeros(1, np.int64)
+            ginfo, gstart, gitems = np.zeros(9), np.zeros(2, np.int64), np.zeros(0, np.int32)
         else:
-            nb, ni, order = empty_f6, empty_i3, np.zeros(0, np.int64)
-            grid = acc
-            code = np.ones(1, np.int64)
-        unused = np.zeros(1)
-        return (self.prim_i, self.prim_f, self.obj_ref, self.unbounded_idx, nb, ni, order,
-                unused, unused, self.csg_i, self.csg_kids, self.csg_trees, code,
-                grid[0], grid[1], grid[2], grid[3],
+            nb, ni, order = np.zeros((0, 6)), np.zeros((0, 3), np.int32), np.zeros(0, np.int64)
+            ginfo, gstart, gitems = acc
+        return (self.prim_i, self.prim_f, self.obj_ref, self.csg_i, self.csg_kids, self.csg_trees,
+                self.unbounded_idx, nb, ni, order, ginfo, gstart, gitems,
                 self.tex_i, self.tex_f, self.cmap, self.images, self.image_info,
                 self.interiors, self.lights, self.settings, self.perm)

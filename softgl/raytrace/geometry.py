@@ -30,49 +30,48 @@ XF = 24          # first column of the world-to-object matrix
 INF = 1e300
 
 jit = njit(cache=True, error_model="numpy", nogil=True)
+# small hot helpers are inlined at Numba IR level: a call passes every 2-D array as nine
+# machine words, which costs more than the intersection test itself
+jit_inline = njit(cache=True, error_model="numpy", nogil=True, inline="always")
 
 
-@jit
+@jit_inline
 def to_object(pf, k, ox, oy, oz, dx, dy, dz):
     """Ray transformed by the primitive's world-to-object matrix."""
-    a = pf[k]
-    nox = a[XF + 0] * ox + a[XF + 1] * oy + a[XF + 2] * oz + a[XF + 3]
-    noy = a[XF + 4] * ox + a[XF + 5] * oy + a[XF + 6] * oz + a[XF + 7]
-    noz = a[XF + 8] * ox + a[XF + 9] * oy + a[XF + 10] * oz + a[XF + 11]
-    ndx = a[XF + 0] * dx + a[XF + 1] * dy + a[XF + 2] * dz
-    ndy = a[XF + 4] * dx + a[XF + 5] * dy + a[XF + 6] * dz
-    ndz = a[XF + 8] * dx + a[XF + 9] * dy + a[XF + 10] * dz
+    nox = pf[k, XF + 0] * ox + pf[k, XF + 1] * oy + pf[k, XF + 2] * oz + pf[k, XF + 3]
+    noy = pf[k, XF + 4] * ox + pf[k, XF + 5] * oy + pf[k, XF + 6] * oz + pf[k, XF + 7]
+    noz = pf[k, XF + 8] * ox + pf[k, XF + 9] * oy + pf[k, XF + 10] * oz + pf[k, XF + 11]
+    ndx = pf[k, XF + 0] * dx + pf[k, XF + 1] * dy + pf[k, XF + 2] * dz
+    ndy = pf[k, XF + 4] * dx + pf[k, XF + 5] * dy + pf[k, XF + 6] * dz
+    ndz = pf[k, XF + 8] * dx + pf[k, XF + 9] * dy + pf[k, XF + 10] * dz
     return nox, noy, noz, ndx, ndy, ndz
 
 
-@jit
+@jit_inline
 def point_to_object(pf, k, px, py, pz):
-    a = pf[k]
-    return (a[XF + 0] * px + a[XF + 1] * py + a[XF + 2] * pz + a[XF + 3],
-            a[XF + 4] * px + a[XF + 5] * py + a[XF + 6] * pz + a[XF + 7],
-            a[XF + 8] * px + a[XF + 9] * py + a[XF + 10] * pz + a[XF + 11])
+    return (pf[k, XF + 0] * px + pf[k, XF + 1] * py + pf[k, XF + 2] * pz + pf[k, XF + 3],
+            pf[k, XF + 4] * px + pf[k, XF + 5] * py + pf[k, XF + 6] * pz + pf[k, XF + 7],
+            pf[k, XF + 8] * px + pf[k, XF + 9] * py + pf[k, XF + 10] * pz + pf[k, XF + 11])
 
 
-@jit
+@jit_inline
 def normal_to_world(pf, k, nx, ny, nz):
     """Object-space normal to world space: transpose of the world-to-object matrix."""
-    a = pf[k]
-    wx = a[XF + 0] * nx + a[XF + 4] * ny + a[XF + 8] * nz
-    wy = a[XF + 1] * nx + a[XF + 5] * ny + a[XF + 9] * nz
-    wz = a[XF + 2] * nx + a[XF + 6] * ny + a[XF + 10] * nz
+    wx = pf[k, XF + 0] * nx + pf[k, XF + 4] * ny + pf[k, XF + 8] * nz
+    wy = pf[k, XF + 1] * nx + pf[k, XF + 5] * ny + pf[k, XF + 9] * nz
+    wz = pf[k, XF + 2] * nx + pf[k, XF + 6] * ny + pf[k, XF + 10] * nz
     return wx, wy, wz
 
 
-@jit
+@jit_inline
 def sphere_hits(pf, k, ox, oy, oz, dx, dy, dz):
     """Both roots of |O + tD - c|^2 = r^2 (the quadratic of §7.4); n = 0 or 2."""
-    a = pf[k]
-    lx = ox - a[0]
-    ly = oy - a[1]
-    lz = oz - a[2]
+    lx = ox - pf[k, 0]
+    ly = oy - pf[k, 1]
+    lz = oz - pf[k, 2]
     A = dx * dx + dy * dy + dz * dz
     B = lx * dx + ly * dy + lz * dz
-    C = lx * lx + ly * ly + lz * lz - a[4]
+    C = lx * lx + ly * ly + lz * lz - pf[k, 4]
     disc = B * B - A * C
     if disc < 0.0 or A == 0.0:
         return 0, INF, INF
@@ -88,12 +87,11 @@ def sphere_hits(pf, k, ox, oy, oz, dx, dy, dz):
     return 2, t1, t2
 
 
-@jit
+@jit_inline
 def triangle_hit(pf, k, ox, oy, oz, dx, dy, dz):
     """Möller–Trumbore: plane of the triangle, then the inside test in barycentrics."""
-    a = pf[k]
-    e1x, e1y, e1z = a[3], a[4], a[5]
-    e2x, e2y, e2z = a[6], a[7], a[8]
+    e1x, e1y, e1z = pf[k, 3], pf[k, 4], pf[k, 5]
+    e2x, e2y, e2z = pf[k, 6], pf[k, 7], pf[k, 8]
     px = dy * e2z - dz * e2y
     py = dz * e2x - dx * e2z
     pz = dx * e2y - dy * e2x
@@ -101,9 +99,9 @@ def triangle_hit(pf, k, ox, oy, oz, dx, dy, dz):
     if det == 0.0:
         return INF
     inv = 1.0 / det
-    tx = ox - a[0]
-    ty = oy - a[1]
-    tz = oz - a[2]
+    tx = ox - pf[k, 0]
+    ty = oy - pf[k, 1]
+    tz = oz - pf[k, 2]
     u = (tx * px + ty * py + tz * pz) * inv
     if u < 0.0 or u > 1.0:
         return INF
@@ -116,8 +114,8 @@ def triangle_hit(pf, k, ox, oy, oz, dx, dy, dz):
     return (e2x * qx + e2y * qy + e2z * qz) * inv
 
 
-@jit
-def _box_hits(a, ox, oy, oz, dx, dy, dz):
+@jit_inline
+def _box_hits(pf, k, ox, oy, oz, dx, dy, dz):
     t0 = -INF
     t1 = INF
     s0 = 0
@@ -125,8 +123,8 @@ def _box_hits(a, ox, oy, oz, dx, dy, dz):
     for ax in range(3):
         o = ox if ax == 0 else (oy if ax == 1 else oz)
         d = dx if ax == 0 else (dy if ax == 1 else dz)
-        lo = a[ax]
-        hi = a[3 + ax]
+        lo = pf[k, ax]
+        hi = pf[k, 3 + ax]
         if d == 0.0:
             if o < lo or o > hi:
                 return 0, INF, INF, 0, 0
@@ -151,15 +149,15 @@ def _box_hits(a, ox, oy, oz, dx, dy, dz):
 
 
 @jit
-def _cone_hits(a, is_open, ox, oy, oz, dx, dy, dz):
-    """Cone (and cylinder, equal radii) about an axis: base a[0:3], unit axis a[3:6],
-    length a[6], radii a[7] at the base and a[8] at the cap.  Up to 4 roots with
+def _cone_hits(pf, k, is_open, ox, oy, oz, dx, dy, dz):
+    """Cone (and cylinder, equal radii) about an axis: base pf[k, 0:3], unit axis pf[k, 3:6],
+    length pf[k, 6], radii pf[k, 7] at the base and pf[k, 8] at the cap.  Up to 4 roots with
     surface codes 0 side, 1 base cap, 2 top cap."""
-    bx, by, bz = a[0], a[1], a[2]
-    ux, uy, uz = a[3], a[4], a[5]
-    L = a[6]
-    r0 = a[7]
-    r1 = a[8]
+    bx, by, bz = pf[k, 0], pf[k, 1], pf[k, 2]
+    ux, uy, uz = pf[k, 3], pf[k, 4], pf[k, 5]
+    L = pf[k, 6]
+    r0 = pf[k, 7]
+    r1 = pf[k, 8]
     kk = (r1 - r0) / L
     wx = ox - bx
     wy = oy - by
@@ -273,11 +271,11 @@ def _refine_root(c3, c2, c1, c0, lo, hi, flo):
 
 
 @jit
-def _torus_hits(a, ox, oy, oz, dx, dy, dz):
-    """Torus about the y axis (major radius a[0], minor a[1]) in object space: the quartic
+def _torus_hits(pf, k, ox, oy, oz, dx, dy, dz):
+    """Torus about the y axis (major radius pf[k, 0], minor pf[k, 1]) in object space: the quartic
     split at the roots of its derivative into monotone pieces, each solved by bisection."""
-    R = a[0]
-    r = a[1]
+    R = pf[k, 0]
+    r = pf[k, 1]
     dl = math.sqrt(dx * dx + dy * dy + dz * dz)
     if dl == 0.0:
         return 0, INF, INF, INF, INF
@@ -309,9 +307,11 @@ def _torus_hits(a, ox, oy, oz, dx, dy, dz):
     c0 = k * k - 4.0 * R2 * (px * px + pz * pz)
     nd, d0, d1, d2 = _solve_cubic_real(0.75 * c3, 0.5 * c2, 0.25 * c1)
     # sorted breakpoints inside (0, span)
-    bp = np.empty(5)
-    nb = 0
-    bp[0] = 0.0
+    b0 = 0.0
+    b1 = span
+    b2 = span
+    b3 = span
+    b4 = span
     nb = 1
     cand0 = d0
     cand1 = d1 if nd == 3 else -1.0
@@ -324,19 +324,23 @@ def _torus_hits(a, ox, oy, oz, dx, dy, dz):
         cand0, cand1 = cand1, cand0
     for c in (cand0, cand1, cand2):
         if c > 0.0 and c < span:
-            bp[nb] = c
+            if nb == 1:
+                b1 = c
+            elif nb == 2:
+                b2 = c
+            else:
+                b3 = c
             nb += 1
-    bp[nb] = span
-    nb += 1
+    nb += 1     # the last breakpoint is span (already in the unused slots)
     n = 0
     out0 = INF
     out1 = INF
     out2 = INF
     out3 = INF
-    flo = _quartic(c3, c2, c1, c0, bp[0])
+    flo = _quartic(c3, c2, c1, c0, b0)
     for i in range(nb - 1):
-        lo = bp[i]
-        hi = bp[i + 1]
+        lo = b0 if i == 0 else (b1 if i == 1 else (b2 if i == 2 else b3))
+        hi = b1 if i == 0 else (b2 if i == 1 else (b3 if i == 2 else b4))
         fhi = _quartic(c3, c2, c1, c0, hi)
         if (flo < 0.0) != (fhi < 0.0) and n < 4:
             t = _refine_root(c3, c2, c1, c0, lo, hi, flo)
@@ -361,7 +365,6 @@ def prim_hits(pi, pf, k, ox, oy, oz, dx, dy, dz):
     typ = pi[k, 0]
     if pi[k, 2] & HAS_XFORM:
         ox, oy, oz, dx, dy, dz = to_object(pf, k, ox, oy, oz, dx, dy, dz)
-    a = pf[k]
     if typ == SPHERE:
         n, t0, t1 = sphere_hits(pf, k, ox, oy, oz, dx, dy, dz)
         return n, t0, t1, INF, INF, 0, 0, 0, 0
@@ -371,35 +374,35 @@ def prim_hits(pi, pf, k, ox, oy, oz, dx, dy, dz):
             return 0, INF, INF, INF, INF, 0, 0, 0, 0
         return 1, t, INF, INF, INF, 0, 0, 0, 0
     if typ == PLANE:
-        dn = a[0] * dx + a[1] * dy + a[2] * dz
+        dn = pf[k, 0] * dx + pf[k, 1] * dy + pf[k, 2] * dz
         if dn == 0.0:
             return 0, INF, INF, INF, INF, 0, 0, 0, 0
-        t = (a[3] - (a[0] * ox + a[1] * oy + a[2] * oz)) / dn
+        t = (pf[k, 3] - (pf[k, 0] * ox + pf[k, 1] * oy + pf[k, 2] * oz)) / dn
         return 1, t, INF, INF, INF, 0, 0, 0, 0
     if typ == BOX:
-        n, t0, t1, s0, s1 = _box_hits(a, ox, oy, oz, dx, dy, dz)
+        n, t0, t1, s0, s1 = _box_hits(pf, k, ox, oy, oz, dx, dy, dz)
         return n, t0, t1, INF, INF, s0, s1, 0, 0
     if typ == CYLINDER or typ == CONE:
-        return _cone_hits(a, (pi[k, 2] & OPEN) != 0, ox, oy, oz, dx, dy, dz)
+        return _cone_hits(pf, k, (pi[k, 2] & OPEN) != 0, ox, oy, oz, dx, dy, dz)
     if typ == TORUS:
-        n, t0, t1, t2, t3 = _torus_hits(a, ox, oy, oz, dx, dy, dz)
+        n, t0, t1, t2, t3 = _torus_hits(pf, k, ox, oy, oz, dx, dy, dz)
         return n, t0, t1, t2, t3, 0, 0, 0, 0
     if typ == DISC:
-        dn = a[3] * dx + a[4] * dy + a[5] * dz
+        dn = pf[k, 3] * dx + pf[k, 4] * dy + pf[k, 5] * dz
         if dn == 0.0:
             return 0, INF, INF, INF, INF, 0, 0, 0, 0
-        t = ((a[0] - ox) * a[3] + (a[1] - oy) * a[4] + (a[2] - oz) * a[5]) / dn
-        qx = ox + t * dx - a[0]
-        qy = oy + t * dy - a[1]
-        qz = oz + t * dz - a[2]
+        t = ((pf[k, 0] - ox) * pf[k, 3] + (pf[k, 1] - oy) * pf[k, 4] + (pf[k, 2] - oz) * pf[k, 5]) / dn
+        qx = ox + t * dx - pf[k, 0]
+        qy = oy + t * dy - pf[k, 1]
+        qz = oz + t * dz - pf[k, 2]
         d2 = qx * qx + qy * qy + qz * qz
-        if d2 <= a[6] and d2 >= a[7]:
+        if d2 <= pf[k, 6] and d2 >= pf[k, 7]:
             return 1, t, INF, INF, INF, 0, 0, 0, 0
         return 0, INF, INF, INF, INF, 0, 0, 0, 0
     return 0, INF, INF, INF, INF, 0, 0, 0, 0
 
 
-@jit
+@jit_inline
 def nearest_hit(pi, pf, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
     """Nearest crossing of primitive k with tmin < t < tmax: (t, surface) or (INF, 0)."""
     typ = pi[k, 0]
@@ -416,6 +419,23 @@ def nearest_hit(pi, pf, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
         t = triangle_hit(pf, k, ox, oy, oz, dx, dy, dz)
         if t > tmin and t < tmax:
             return t, 0
+        return INF, 0
+    if typ == PLANE:
+        dn = pf[k, 0] * dx + pf[k, 1] * dy + pf[k, 2] * dz
+        if dn != 0.0:
+            t = (pf[k, 3] - (pf[k, 0] * ox + pf[k, 1] * oy + pf[k, 2] * oz)) / dn
+            if t > tmin and t < tmax:
+                return t, 0
+        return INF, 0
+    if typ == BOX:
+        if pi[k, 2] & HAS_XFORM:
+            ox, oy, oz, dx, dy, dz = to_object(pf, k, ox, oy, oz, dx, dy, dz)
+        n, t0, t1, s0, s1 = _box_hits(pf, k, ox, oy, oz, dx, dy, dz)
+        if n > 0:
+            if t0 > tmin and t0 < tmax:
+                return t0, s0
+            if t1 > tmin and t1 < tmax:
+                return t1, s1
         return INF, 0
     n, t0, t1, t2, t3, s0, s1, s2, s3 = prim_hits(pi, pf, k, ox, oy, oz, dx, dy, dz)
     best = INF
@@ -442,35 +462,34 @@ def prim_normal(pi, pf, k, px, py, pz, surf):
     xf = (pi[k, 2] & HAS_XFORM) != 0
     if xf:
         px, py, pz = point_to_object(pf, k, px, py, pz)
-    a = pf[k]
     nx = 0.0
     ny = 1.0
     nz = 0.0
     if typ == SPHERE:
-        nx = px - a[0]
-        ny = py - a[1]
-        nz = pz - a[2]
+        nx = px - pf[k, 0]
+        ny = py - pf[k, 1]
+        nz = pz - pf[k, 2]
     elif typ == PLANE:
-        nx, ny, nz = a[0], a[1], a[2]
+        nx, ny, nz = pf[k, 0], pf[k, 1], pf[k, 2]
     elif typ == TRIANGLE:
-        nx, ny, nz = a[9], a[10], a[11]
+        nx, ny, nz = pf[k, 9], pf[k, 10], pf[k, 11]
     elif typ == SMOOTH_TRIANGLE:
         # barycentric coordinates of P in the triangle, then interpolate vertex normals
-        wx = px - a[0]
-        wy = py - a[1]
-        wz = pz - a[2]
-        d11 = a[3] * a[3] + a[4] * a[4] + a[5] * a[5]
-        d12 = a[3] * a[6] + a[4] * a[7] + a[5] * a[8]
-        d22 = a[6] * a[6] + a[7] * a[7] + a[8] * a[8]
-        dw1 = wx * a[3] + wy * a[4] + wz * a[5]
-        dw2 = wx * a[6] + wy * a[7] + wz * a[8]
+        wx = px - pf[k, 0]
+        wy = py - pf[k, 1]
+        wz = pz - pf[k, 2]
+        d11 = pf[k, 3] * pf[k, 3] + pf[k, 4] * pf[k, 4] + pf[k, 5] * pf[k, 5]
+        d12 = pf[k, 3] * pf[k, 6] + pf[k, 4] * pf[k, 7] + pf[k, 5] * pf[k, 8]
+        d22 = pf[k, 6] * pf[k, 6] + pf[k, 7] * pf[k, 7] + pf[k, 8] * pf[k, 8]
+        dw1 = wx * pf[k, 3] + wy * pf[k, 4] + wz * pf[k, 5]
+        dw2 = wx * pf[k, 6] + wy * pf[k, 7] + wz * pf[k, 8]
         den = d11 * d22 - d12 * d12
         u = (d22 * dw1 - d12 * dw2) / den if den != 0.0 else 0.0
         v = (d11 * dw2 - d12 * dw1) / den if den != 0.0 else 0.0
         w = 1.0 - u - v
-        nx = w * a[12] + u * a[15] + v * a[18]
-        ny = w * a[13] + u * a[16] + v * a[19]
-        nz = w * a[14] + u * a[17] + v * a[20]
+        nx = w * pf[k, 12] + u * pf[k, 15] + v * pf[k, 18]
+        ny = w * pf[k, 13] + u * pf[k, 16] + v * pf[k, 19]
+        nz = w * pf[k, 14] + u * pf[k, 17] + v * pf[k, 20]
     elif typ == BOX:
         ax = surf // 2
         sgn = 1.0 if surf % 2 == 1 else -1.0
@@ -478,21 +497,21 @@ def prim_normal(pi, pf, k, px, py, pz, surf):
         ny = sgn if ax == 1 else 0.0
         nz = sgn if ax == 2 else 0.0
     elif typ == CYLINDER or typ == CONE:
-        ux, uy, uz = a[3], a[4], a[5]
+        ux, uy, uz = pf[k, 3], pf[k, 4], pf[k, 5]
         if surf == 1:
             nx, ny, nz = -ux, -uy, -uz
         elif surf == 2:
             nx, ny, nz = ux, uy, uz
         else:
-            wx = px - a[0]
-            wy = py - a[1]
-            wz = pz - a[2]
+            wx = px - pf[k, 0]
+            wy = py - pf[k, 1]
+            wz = pz - pf[k, 2]
             h = wx * ux + wy * uy + wz * uz
             qx = wx - h * ux
             qy = wy - h * uy
             qz = wz - h * uz
             ql = math.sqrt(qx * qx + qy * qy + qz * qz)
-            kk = (a[8] - a[7]) / a[6]
+            kk = (pf[k, 8] - pf[k, 7]) / pf[k, 6]
             if ql > 0.0:
                 qx /= ql
                 qy /= ql
@@ -501,15 +520,15 @@ def prim_normal(pi, pf, k, px, py, pz, surf):
             ny = qy - kk * uy
             nz = qz - kk * uz
     elif typ == TORUS:
-        R = a[0]
-        r = a[1]
+        R = pf[k, 0]
+        r = pf[k, 1]
         # gradient of F = (|P|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2)
         s = px * px + py * py + pz * pz - r * r - R * R
         nx = 4.0 * (s + 2.0 * R * R) * px - 8.0 * R * R * px
         ny = 4.0 * (s + 2.0 * R * R) * py
         nz = 4.0 * (s + 2.0 * R * R) * pz - 8.0 * R * R * pz
     elif typ == DISC:
-        nx, ny, nz = a[3], a[4], a[5]
+        nx, ny, nz = pf[k, 3], pf[k, 4], pf[k, 5]
     if xf:
         nx, ny, nz = normal_to_world(pf, k, nx, ny, nz)
     ln = math.sqrt(nx * nx + ny * ny + nz * nz)
@@ -524,31 +543,30 @@ def prim_inside(pi, pf, k, px, py, pz):
     typ = pi[k, 0]
     if pi[k, 2] & HAS_XFORM:
         px, py, pz = point_to_object(pf, k, px, py, pz)
-    a = pf[k]
     ins = False
     if typ == SPHERE:
-        dx = px - a[0]
-        dy = py - a[1]
-        dz = pz - a[2]
-        ins = dx * dx + dy * dy + dz * dz < a[4]
+        dx = px - pf[k, 0]
+        dy = py - pf[k, 1]
+        dz = pz - pf[k, 2]
+        ins = dx * dx + dy * dy + dz * dz < pf[k, 4]
     elif typ == PLANE:
-        ins = a[0] * px + a[1] * py + a[2] * pz < a[3]
+        ins = pf[k, 0] * px + pf[k, 1] * py + pf[k, 2] * pz < pf[k, 3]
     elif typ == BOX:
-        ins = (px > a[0] and px < a[3] and py > a[1] and py < a[4] and pz > a[2] and pz < a[5])
+        ins = (px > pf[k, 0] and px < pf[k, 3] and py > pf[k, 1] and py < pf[k, 4] and pz > pf[k, 2] and pz < pf[k, 5])
     elif typ == CYLINDER or typ == CONE:
-        wx = px - a[0]
-        wy = py - a[1]
-        wz = pz - a[2]
-        h = wx * a[3] + wy * a[4] + wz * a[5]
-        if h > 0.0 and h < a[6]:
-            qx = wx - h * a[3]
-            qy = wy - h * a[4]
-            qz = wz - h * a[5]
-            rr = a[7] + (a[8] - a[7]) * h / a[6]
+        wx = px - pf[k, 0]
+        wy = py - pf[k, 1]
+        wz = pz - pf[k, 2]
+        h = wx * pf[k, 3] + wy * pf[k, 4] + wz * pf[k, 5]
+        if h > 0.0 and h < pf[k, 6]:
+            qx = wx - h * pf[k, 3]
+            qy = wy - h * pf[k, 4]
+            qz = wz - h * pf[k, 5]
+            rr = pf[k, 7] + (pf[k, 8] - pf[k, 7]) * h / pf[k, 6]
             ins = qx * qx + qy * qy + qz * qz < rr * rr
     elif typ == TORUS:
-        q = math.sqrt(px * px + pz * pz) - a[0]
-        ins = q * q + py * py < a[1] * a[1]
+        q = math.sqrt(px * px + pz * pz) - pf[k, 0]
+        ins = q * q + py * py < pf[k, 1] * pf[k, 1]
     # discs and triangles have no inside
     if pi[k, 2] & INVERSE:
         return not ins

@@ -7,7 +7,8 @@ import numpy as np
 from numba import njit, prange
 
 from .accel import N_STATS
-from .shading import SF_WIDTH, SI_WIDTH, STACK_MAX, rand01, seed_rng, trace
+from .accel import IW_SIZE
+from .shading import FW_SIZE, SI_WIDTH, STACK_MAX, rand01, seed_rng, trace
 
 # camera array columns
 C_KIND, C_LOC, C_DIR, C_RIGHT, C_UP, C_APERTURE, C_BLUR, C_FOCAL = 0, 1, 4, 7, 10, 13, 14, 15
@@ -36,13 +37,9 @@ def camera_ray(cam, sx, sy):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def sample_color(S, cam, sx, sy, sf, si, scratch, cache, rng, stats):
-    """Colour for one screen sample, averaged over the lens when focal blur is on."""
-    ox, oy, oz, dx, dy, dz = camera_ray(cam, sx, sy)
-    nblur = int(cam[C_BLUR])
-    if cam[C_APERTURE] <= 0.0 or nblur <= 1:
-        return trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats)
-    # focal plane at distance focal along the viewing direction
+def lens_ray(cam, ox, oy, oz, dx, dy, dz, k, nblur, rot):
+    """Focal blur: the k-th of nblur rays from a point on the lens disc through the
+    point where the pinhole ray meets the focal plane."""
     vx, vy, vz = cam[C_DIR], cam[C_DIR + 1], cam[C_DIR + 2]
     vl = math.sqrt(vx * vx + vy * vy + vz * vz)
     cosd = (dx * vx + dy * vy + dz * vz) / vl
@@ -52,100 +49,78 @@ def sample_color(S, cam, sx, sy, sf, si, scratch, cache, rng, stats):
     fz = oz + dist * dz
     rl = math.sqrt(cam[C_RIGHT] ** 2 + cam[C_RIGHT + 1] ** 2 + cam[C_RIGHT + 2] ** 2)
     ul = math.sqrt(cam[C_UP] ** 2 + cam[C_UP + 1] ** 2 + cam[C_UP + 2] ** 2)
-    r = 0.0
-    g = 0.0
-    b = 0.0
-    half = 0.5 * cam[C_APERTURE]
+    # stratified points on the lens disc (sunflower pattern, rotated per pixel)
     golden = math.pi * (3.0 - math.sqrt(5.0))
-    rot = 2.0 * math.pi * rand01(rng)
-    for k in range(nblur):
-        # stratified points on the lens disc (sunflower pattern, rotated per pixel)
-        rad = half * math.sqrt((k + 0.5) / nblur)
-        ang = k * golden + rot
-        lu = rad * math.cos(ang)
-        lv = rad * math.sin(ang)
-        lx = ox + lu * cam[C_RIGHT] / rl + lv * cam[C_UP] / ul
-        ly = oy + lu * cam[C_RIGHT + 1] / rl + lv * cam[C_UP + 1] / ul
-        lz = oz + lu * cam[C_RIGHT + 2] / rl + lv * cam[C_UP + 2] / ul
-        ex = fx - lx
-        ey = fy - ly
-        ez = fz - lz
-        el = math.sqrt(ex * ex + ey * ey + ez * ez)
-        cr, cg, cb = trace(S, lx, ly, lz, ex / el, ey / el, ez / el, sf, si, scratch, cache,
-                           rng, stats)
-        r += cr
-        g += cg
-        b += cb
-    return r / nblur, g / nblur, b / nblur
+    rad = 0.5 * cam[C_APERTURE] * math.sqrt((k + 0.5) / nblur)
+    ang = k * golden + rot
+    lu = rad * math.cos(ang)
+    lv = rad * math.sin(ang)
+    lx = ox + lu * cam[C_RIGHT] / rl + lv * cam[C_UP] / ul
+    ly = oy + lu * cam[C_RIGHT + 1] / rl + lv * cam[C_UP + 1] / ul
+    lz = oz + lu * cam[C_RIGHT + 2] / rl + lv * cam[C_UP + 2] / ul
+    ex = fx - lx
+    ey = fy - ly
+    ez = fz - lz
+    el = math.sqrt(ex * ex + ey * ey + ez * ez)
+    return lx, ly, lz, ex / el, ey / el, ez / el
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def render_tiles(S, cam, tiles, width, height, image, stats, seed, max_cells):
-    """Trace the pixel centres of the given tiles (x0, y0, x1, y1) into image (H, W, 3)."""
-    nlights = max(1, S[23].shape[0])
-    for ti in prange(tiles.shape[0]):
-        x0 = tiles[ti, 0]
-        y0 = tiles[ti, 1]
-        x1 = tiles[ti, 2]
-        y1 = tiles[ti, 3]
-        sf = np.empty((STACK_MAX, SF_WIDTH))
+def render_jobs(S, cam, jobs, width, height, image, stats, seed, max_cells, depth, jitter):
+    """Render pixel rectangles jobs[j] = (x0, y0, x1, y1) into image (H, W, 3).
+
+    depth 1 traces each pixel centre; depth d > 1 averages a d x d grid of sub-samples
+    (jittered by ``jitter``), POV-Ray's supersampling for +A.  With focal blur every
+    sample is averaged over the lens.  One call site of trace keeps compile time low."""
+    pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems = S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], S[8], S[9], S[10], S[11], S[12]
+    ti, tf, cmaps, img, iinfo, ints, L, G, perm = S[13], S[14], S[15], S[16], S[17], S[18], S[19], S[20], S[21]
+    nlights = L.shape[0]
+    nblur = int(cam[C_BLUR])
+    if cam[C_APERTURE] <= 0.0 or nblur < 1:
+        nblur = 1
+    blur = nblur > 1
+    nsub = depth * depth
+    for job in prange(jobs.shape[0]):
+        x0 = jobs[job, 0]
+        y0 = jobs[job, 1]
+        x1 = jobs[job, 2]
+        y1 = jobs[job, 3]
+        fw = np.empty(FW_SIZE + 4 * max_cells)
         si = np.zeros((STACK_MAX, SI_WIDTH), np.int64)
-        scratch = np.empty((max_cells, 4))
-        cache = np.full((2, nlights), -1, np.int64)
+        iw = np.full(IW_SIZE + 2 * nlights, -1, np.int64)
         rng = np.empty(1, np.uint64)
         st = np.zeros(N_STATS, np.int64)
         for y in range(y0, y1):
-            sy = 0.5 - (y + 0.5) / height
             for x in range(x0, x1):
-                seed_rng(rng, seed, y * width + x)
-                sx = (x + 0.5) / width - 0.5
-                r, g, b = sample_color(S, cam, sx, sy, sf, si, scratch, cache, rng, st)
-                image[y, x, 0] = r
-                image[y, x, 1] = g
-                image[y, x, 2] = b
-        for k in range(N_STATS):
-            stats[ti, k] += st[k]
-
-
-@njit(cache=True, error_model="numpy", parallel=True)
-def render_supersamples(S, cam, pixels, width, height, depth, jitter, out, stats, seed, max_cells,
-                        nchunks):
-    """Antialiasing pass: each listed pixel (x, y) re-sampled on a depth x depth grid
-    (jittered within the sub-cells by ``jitter``), averaged into out (n, 3)."""
-    n = pixels.shape[0]
-    nlights = max(1, S[23].shape[0])
-    for c in prange(nchunks):
-        lo = c * n // nchunks
-        hi = (c + 1) * n // nchunks
-        sf = np.empty((STACK_MAX, SF_WIDTH))
-        si = np.zeros((STACK_MAX, SI_WIDTH), np.int64)
-        scratch = np.empty((max_cells, 4))
-        cache = np.full((2, nlights), -1, np.int64)
-        rng = np.empty(1, np.uint64)
-        st = np.zeros(N_STATS, np.int64)
-        for q in range(lo, hi):
-            x = pixels[q, 0]
-            y = pixels[q, 1]
-            seed_rng(rng, seed + 7919, y * width + x)
-            r = 0.0
-            g = 0.0
-            b = 0.0
-            for j in range(depth):
-                for i in range(depth):
-                    ju = (i + 0.5) / depth
-                    jv = (j + 0.5) / depth
-                    if jitter > 0.0:
-                        ju += jitter * (rand01(rng) - 0.5) / depth
-                        jv += jitter * (rand01(rng) - 0.5) / depth
-                    sx = (x + ju) / width - 0.5
-                    sy = 0.5 - (y + jv) / height
-                    cr, cg, cb = sample_color(S, cam, sx, sy, sf, si, scratch, cache, rng, st)
+                seed_rng(rng, seed + (7919 if depth > 1 else 0), y * width + x)
+                rot = 2.0 * math.pi * rand01(rng) if blur else 0.0
+                r = 0.0
+                g = 0.0
+                b = 0.0
+                for q in range(nsub * nblur):
+                    sub = q // nblur
+                    if depth == 1:
+                        ju = 0.5
+                        jv = 0.5
+                    else:
+                        ju = (sub % depth + 0.5) / depth
+                        jv = (sub // depth + 0.5) / depth
+                        if jitter > 0.0:
+                            ju += jitter * (rand01(rng) - 0.5) / depth
+                            jv += jitter * (rand01(rng) - 0.5) / depth
+                    ox, oy, oz, dx, dy, dz = camera_ray(cam, (x + ju) / width - 0.5,
+                                                        0.5 - (y + jv) / height)
+                    if blur:
+                        ox, oy, oz, dx, dy, dz = lens_ray(cam, ox, oy, oz, dx, dy, dz,
+                                                          q % nblur, nblur, rot)
+                    cr, cg, cb = trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints, L, G, perm,
+                                       (ox, oy, oz), (dx, dy, dz), fw, si, iw, rng, st)
                     r += cr
                     g += cg
                     b += cb
-            k = depth * depth
-            out[q, 0] = r / k
-            out[q, 1] = g / k
-            out[q, 2] = b / k
+                k = nsub * nblur
+                image[y, x, 0] = r / k
+                image[y, x, 1] = g / k
+                image[y, x, 2] = b / k
         for k in range(N_STATS):
-            stats[c, k] += st[k]
+            stats[job, k] += st[k]

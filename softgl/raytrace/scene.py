@@ -13,7 +13,7 @@ from .accel import (N_STATS, ST_CAMERA, ST_NODES, ST_REFLECT, ST_REFRACT, ST_SHA
                     ST_SHADOW_CACHE, ST_TESTS, ST_TIR, ST_TRANSMIT)
 from .compile import FlatScene
 from .render import CAM_WIDTH, C_APERTURE, C_BLUR, C_DIR, C_FOCAL, C_KIND, C_LOC, C_RIGHT, C_UP, \
-    render_supersamples, render_tiles
+    render_jobs
 
 TILE = 16
 
@@ -184,7 +184,7 @@ class Scene:
             lo = k * len(tiles) // nbatch
             hi = (k + 1) * len(tiles) // nbatch
             sub = tiles[lo:hi]
-            render_tiles(S, cam, sub, width, height, image, stats[lo:hi], seed, max_cells)
+            render_jobs(S, cam, sub, width, height, image, stats[lo:hi], seed, max_cells, 1, 0.0)
             if bar is not None:
                 bar.update(int(((sub[:, 2] - sub[:, 0]) * (sub[:, 3] - sub[:, 1])).sum()))
         n_ss = 0
@@ -201,13 +201,10 @@ class Scene:
             pixels = np.stack([xs, ys], axis=1).astype(np.int64)
             n_ss = len(pixels)
             if n_ss:
-                out = np.zeros((n_ss, 3))
-                nchunks = min(n_ss, 256)
-                st2 = np.zeros((nchunks, N_STATS), np.int64)
-                render_supersamples(S, cam, pixels, width, height, int(aa_depth),
-                                    float(jitter_amount if jitter else 0.0), out, st2, seed,
-                                    max_cells, nchunks)
-                image[ys, xs] = out
+                jobs = np.stack([xs, ys, xs + 1, ys + 1], axis=1).astype(np.int64)
+                st2 = np.zeros((n_ss, N_STATS), np.int64)
+                render_jobs(S, cam, jobs, width, height, image, st2, seed, max_cells,
+                            int(aa_depth), float(jitter_amount if jitter else 0.0))
                 stats = np.concatenate([stats, st2])
         t_trace = time.perf_counter() - t0
         if bar is not None:

@@ -16,11 +16,14 @@ import math
 import numpy as np
 from numba import njit
 
-from .accel import (ST_CAMERA, ST_REFLECT, ST_REFRACT, ST_SHADOW, ST_SHADOW_CACHE, ST_TIR,
-                    ST_TRANSMIT, scene_hit, shadow_hit)
+from .accel import (IW_CACHE, IW_CURL, IW_REG, ST_CAMERA, ST_REFLECT, ST_REFRACT, ST_SHADOW,
+                    ST_SHADOW_CACHE, ST_TIR, ST_TRANSMIT, query)
 from .geometry import INF, INVERSE, MAYBE_TRANSPARENT, nearest_hit, prim_normal
 
 jit = njit(cache=True, error_model="numpy", nogil=True)
+# functions that take the scene's arrays are inlined at Numba IR level: a call copies
+# every array argument (nine machine words for a 2-D array) and that dominated the time
+jit_inline = njit(cache=True, error_model="numpy", nogil=True, inline="always")
 
 EPSILON = 1e-10
 MIN_ISECT_DEPTH = 1e-4       # nearest accepted hit along any ray (self-intersection guard)
@@ -88,7 +91,7 @@ L_FADE_POWER = 27
 L_ORIENT = 28
 LIGHT_WIDTH = 32
 
-# settings columns (S[24])
+# settings columns (kernel tuple entry 20)
 G_MAX_LEVEL = 0
 G_BAILOUT = 1
 G_AMBIENT = 2       # 3
@@ -100,6 +103,11 @@ MAX_INTERIORS = 8
 STACK_MAX = 256
 SF_WIDTH = 10       # ray stack floats: origin, direction, rgb weight, scalar weight
 SI_WIDTH = 4 + MAX_INTERIORS   # level, continued, band, n interiors, interiors
+# layout of the per-thread float work array fw
+FW_SF = 0                              # ray stack floats (STACK_MAX x SF_WIDTH)
+FW_REGW = FW_SF + STACK_MAX * SF_WIDTH # area-light region weights (64)
+FW_SCRATCH = FW_REGW + 64              # area-light sample cache (cells x 4)
+FW_SIZE = FW_SCRATCH                   # plus 4 * largest area light
 
 
 # ---------------------------------------------------------------------- random numbers
@@ -184,10 +192,9 @@ def vnoise3(perm, x, y, z):
 
 @jit
 def _xf(tf, t, col, x, y, z):
-    a = tf[t]
-    return (a[col] * x + a[col + 1] * y + a[col + 2] * z + a[col + 3],
-            a[col + 4] * x + a[col + 5] * y + a[col + 6] * z + a[col + 7],
-            a[col + 8] * x + a[col + 9] * y + a[col + 10] * z + a[col + 11])
+    return (tf[t, col] * x + tf[t, col + 1] * y + tf[t, col + 2] * z + tf[t, col + 3],
+            tf[t, col + 4] * x + tf[t, col + 5] * y + tf[t, col + 6] * z + tf[t, col + 7],
+            tf[t, col + 8] * x + tf[t, col + 9] * y + tf[t, col + 10] * z + tf[t, col + 11])
 
 
 @jit
@@ -204,59 +211,53 @@ def _wave(v, wave, freq, phase):
 @jit
 def _color_map(cmap, start, count, v):
     if v <= cmap[start, 0]:
-        c = cmap[start]
-        return c[1], c[2], c[3], c[4], c[5]
+        return cmap[start, 1], cmap[start, 2], cmap[start, 3], cmap[start, 4], cmap[start, 5]
     last = start + count - 1
     if v >= cmap[last, 0]:
-        c = cmap[last]
-        return c[1], c[2], c[3], c[4], c[5]
+        return cmap[last, 1], cmap[last, 2], cmap[last, 3], cmap[last, 4], cmap[last, 5]
     for k in range(start, last):
         v0 = cmap[k, 0]
         v1 = cmap[k + 1, 0]
         if v >= v0 and v <= v1:
             f = (v - v0) / (v1 - v0) if v1 > v0 else 0.0
-            a = cmap[k]
-            b = cmap[k + 1]
-            return (a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]), a[3] + f * (b[3] - a[3]),
-                    a[4] + f * (b[4] - a[4]), a[5] + f * (b[5] - a[5]))
-    c = cmap[last]
-    return c[1], c[2], c[3], c[4], c[5]
+            j = k + 1
+            return (cmap[k, 1] + f * (cmap[j, 1] - cmap[k, 1]),
+                    cmap[k, 2] + f * (cmap[j, 2] - cmap[k, 2]),
+                    cmap[k, 3] + f * (cmap[j, 3] - cmap[k, 3]),
+                    cmap[k, 4] + f * (cmap[j, 4] - cmap[k, 4]),
+                    cmap[k, 5] + f * (cmap[j, 5] - cmap[k, 5]))
+    return cmap[last, 1], cmap[last, 2], cmap[last, 3], cmap[last, 4], cmap[last, 5]
 
 
 @jit
 def _image_texel(img, base, w, h, ix, iy):
     ix = min(max(ix, 0), w - 1)
     iy = min(max(iy, 0), h - 1)
-    r = img[base + iy * w + ix]
-    return r[0], r[1], r[2], r[3], r[4]
+    q = base + iy * w + ix
+    return img[q, 0], img[q, 1], img[q, 2], img[q, 3], img[q, 4]
 
 
 @jit
-def pigment_at(S, t, px, py, pz):
+def _pigment(ti, tf, cmaps, img, info, t, px, py, pz):
     """Pigment colour (r, g, b, filter, transmit) of texture t at world point P."""
-    ti = S[17]
-    tf = S[18]
     kind = ti[t, TI_PIGMENT]
-    a = tf[t]
     if kind == PIG_SOLID:
-        return a[0], a[1], a[2], a[3], a[4]
+        return tf[t, 0], tf[t, 1], tf[t, 2], tf[t, 3], tf[t, 4]
     x, y, z = _xf(tf, t, TF_PIG_XF, px, py, pz)
     if kind == PIG_CHECKER:
         v = int(math.floor(x + 1e-9) + math.floor(y + 1e-9) + math.floor(z + 1e-9))
         if v & 1:
-            return a[5], a[6], a[7], a[8], a[9]
-        return a[0], a[1], a[2], a[3], a[4]
+            return tf[t, 5], tf[t, 6], tf[t, 7], tf[t, 8], tf[t, 9]
+        return tf[t, 0], tf[t, 1], tf[t, 2], tf[t, 3], tf[t, 4]
     if kind == PIG_GRADIENT:
-        v = x * a[TF_GRAD] + y * a[TF_GRAD + 1] + z * a[TF_GRAD + 2]
-        v = _wave(v, ti[t, TI_WAVE], a[TF_FREQ], a[TF_PHASE])
-        return _color_map(S[19], ti[t, TI_CMAP_START], ti[t, TI_CMAP_COUNT], v)
+        v = x * tf[t, TF_GRAD] + y * tf[t, TF_GRAD + 1] + z * tf[t, TF_GRAD + 2]
+        v = _wave(v, ti[t, TI_WAVE], tf[t, TF_FREQ], tf[t, TF_PHASE])
+        return _color_map(cmaps, ti[t, TI_CMAP_START], ti[t, TI_CMAP_COUNT], v)
     if kind == PIG_WOOD:
         v = math.sqrt(x * x + y * y)
-        v = _wave(v, ti[t, TI_WAVE], a[TF_FREQ], a[TF_PHASE])
-        return _color_map(S[19], ti[t, TI_CMAP_START], ti[t, TI_CMAP_COUNT], v)
+        v = _wave(v, ti[t, TI_WAVE], tf[t, TF_FREQ], tf[t, TF_PHASE])
+        return _color_map(cmaps, ti[t, TI_CMAP_START], ti[t, TI_CMAP_COUNT], v)
     if kind == PIG_IMAGE:
-        info = S[21]
-        img = S[20]
         k = ti[t, TI_IMAGE]
         base = info[k, 0]
         w = info[k, 1]
@@ -284,22 +285,32 @@ def pigment_at(S, t, px, py, pz):
         r3 = c00[3] * (1 - wx) * (1 - wy) + c10[3] * wx * (1 - wy) + c01[3] * (1 - wx) * wy + c11[3] * wx * wy
         r4 = c00[4] * (1 - wx) * (1 - wy) + c10[4] * wx * (1 - wy) + c01[4] * (1 - wx) * wy + c11[4] * wx * wy
         return r0, r1, r2, r3, r4
-    return a[0], a[1], a[2], a[3], a[4]
+    return tf[t, 0], tf[t, 1], tf[t, 2], tf[t, 3], tf[t, 4]
+
+
+@njit(cache=True, error_model="numpy", nogil=True, inline="always")
+def pigment_at(S, t, px, py, pz):
+    """Pigment colour (r, g, b, filter, transmit) of texture t at world point P."""
+    return _pigment(S[13], S[14], S[15], S[16], S[17], t, px, py, pz)
+
+
+@njit(cache=True, error_model="numpy", nogil=True, inline="always")
+def perturb_normal(S, t, nx, ny, nz, px, py, pz):
+    """Bump mapping (§6.4): the normal tilted by a pattern's gradient."""
+    if S[13][t, TI_NORMAL] == NRM_NONE:
+        return nx, ny, nz
+    return _perturb(S[13], S[14], S[21], t, nx, ny, nz, px, py, pz)
 
 
 @jit
-def perturb_normal(S, t, nx, ny, nz, px, py, pz):
-    """Bump mapping (§6.4): the normal tilted by a pattern's gradient (bumps, dents,
-    ripples, waves), evaluated in the normal's pattern space."""
-    ti = S[17]
-    tf = S[18]
+def _perturb(ti, tf, perm, t, nx, ny, nz, px, py, pz):
+    """Bump mapping: the normal tilted by a pattern's gradient (bumps, dents, ripples,
+    waves), evaluated in the normal's pattern space."""
     kind = ti[t, TI_NORMAL]
     if kind == NRM_NONE:
         return nx, ny, nz
-    a = tf[t]
-    amount = a[TF_NRM_AMOUNT]
+    amount = tf[t, TF_NRM_AMOUNT]
     x, y, z = _xf(tf, t, TF_NRM_XF, px, py, pz)
-    perm = S[25]
     vx = 0.0
     vy = 0.0
     vz = 0.0
@@ -325,17 +336,17 @@ def perturb_normal(S, t, nx, ny, nz, px, py, pz):
             if r < 1e-12:
                 continue
             if kind == NRM_RIPPLES:
-                s = math.sin(2.0 * math.pi * (r * a[TF_NRM_FREQ] + a[TF_NRM_PHASE])) / r
+                s = math.sin(2.0 * math.pi * (r * tf[t, TF_NRM_FREQ] + tf[t, TF_NRM_PHASE])) / r
             else:
-                s = math.cos(2.0 * math.pi * (r * a[TF_NRM_FREQ] + a[TF_NRM_PHASE])) / r
+                s = math.cos(2.0 * math.pi * (r * tf[t, TF_NRM_FREQ] + tf[t, TF_NRM_PHASE])) / r
             vx += s * dx * 0.25
             vy += s * dy * 0.25
             vz += s * dz * 0.25
     # pattern-space vector back to world space (normals transform with the transpose)
     m = TF_NRM_XF
-    wx = a[m] * vx + a[m + 4] * vy + a[m + 8] * vz
-    wy = a[m + 1] * vx + a[m + 5] * vy + a[m + 9] * vz
-    wz = a[m + 2] * vx + a[m + 6] * vy + a[m + 10] * vz
+    wx = tf[t, m] * vx + tf[t, m + 4] * vy + tf[t, m + 8] * vz
+    wy = tf[t, m + 1] * vx + tf[t, m + 5] * vy + tf[t, m + 9] * vz
+    wz = tf[t, m + 2] * vx + tf[t, m + 6] * vy + tf[t, m + 10] * vz
     nx += amount * wx
     ny += amount * wy
     nz += amount * wz
@@ -348,23 +359,25 @@ def perturb_normal(S, t, nx, ny, nz, px, py, pz):
 # ---------------------------------------------------------------------- lights and shadows
 
 @jit
-def _transmitted_shadow(S, ox, oy, oz, lx, ly, lz, depth, cr, cg, cb, stats):
-    """Light colour (cr, cg, cb) arriving at O from distance ``depth`` along unit L,
-    filtered (not bent) by transparent objects on the way; 0 if blocked."""
-    pi = S[0]
-    ints = S[22]
+def _transmitted_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints,
+                        O, Ld, depth, col, iw, stats):
+    """Light colour ``col`` arriving at O from distance ``depth`` along unit Ld, filtered
+    (not bent) by the transparent objects on the way; black if something opaque blocks."""
+    ox, oy, oz = O
+    lx, ly, lz = Ld
+    cr, cg, cb = col
     for _ in range(64):
         stats[ST_SHADOW] += 1
-        t, p, code = shadow_hit(S, ox, oy, oz, lx, ly, lz, SHADOW_TOLERANCE,
-                                depth - SHADOW_TOLERANCE, stats)
+        t, p, hcode = query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, (ox, oy, oz), Ld,
+                            SHADOW_TOLERANCE, depth - SHADOW_TOLERANCE, True, iw, stats)
         if p < 0:
             return cr, cg, cb
-        if code == -2:
+        if hcode == -2:
             return 0.0, 0.0, 0.0
         hx = ox + t * lx
         hy = oy + t * ly
         hz = oz + t * lz
-        fr, fg, fb, ff, ft = pigment_at(S, pi[p, 1], hx, hy, hz)
+        fr, fg, fb, ff, ft = _pigment(ti, tf, cmaps, img, iinfo, pi[p, 1], hx, hy, hz)
         cr *= ff * fr + ft
         cg *= ff * fg + ft
         cb *= ff * fb + ft
@@ -372,23 +385,14 @@ def _transmitted_shadow(S, ox, oy, oz, lx, ly, lz, depth, cr, cg, cb, stats):
         it = pi[p, 3]
         fd = ints[it, IN_FADE_DIST]
         if abs(fd) > EPSILON and ints[it, IN_FADE_POWER] > 0.0:
-            nx, ny, nz = prim_normal(pi, S[1], p, hx, hy, hz, code)
+            nx, ny, nz = prim_normal(pi, pf, p, hx, hy, hz, hcode)
             if pi[p, 2] & INVERSE:
                 nx, ny, nz = -nx, -ny, -nz
             if nx * lx + ny * ly + nz * lz > 0.0:
-                fp = ints[it, IN_FADE_POWER]
-                for ch in range(3):
-                    fc = ints[it, IN_FADE_COLOR + ch]
-                    if fp >= 1000.0:
-                        f = math.exp(-(1.0 - fc) * t / fd)
-                    else:
-                        f = fc + (1.0 - fc) / (1.0 + (t / fd) ** fp)
-                    if ch == 0:
-                        cr *= f
-                    elif ch == 1:
-                        cg *= f
-                    else:
-                        cb *= f
+                fr, fg, fb = _interior_fade(ints, it, t)
+                cr *= fr
+                cg *= fg
+                cb *= fb
         if abs(cr) + abs(cg) + abs(cb) < EPSILON:
             return 0.0, 0.0, 0.0
         ox = hx
@@ -399,30 +403,55 @@ def _transmitted_shadow(S, ox, oy, oz, lx, ly, lz, depth, cr, cg, cb, stats):
 
 
 @jit
-def _point_shadow(S, li, level, px, py, pz, lx, ly, lz, depth, cr, cg, cb, cache, stats):
+def _interior_fade(ints, it, dist):
+    """Interior fade (fade_distance / fade_power / fade_color) over a distance."""
+    fd = ints[it, IN_FADE_DIST]
+    fp = ints[it, IN_FADE_POWER]
+    out0 = 1.0
+    out1 = 1.0
+    out2 = 1.0
+    for ch in range(3):
+        fc = ints[it, IN_FADE_COLOR + ch]
+        if fp >= 1000.0:
+            f = math.exp(-(1.0 - fc) * dist / fd)
+        else:
+            f = fc + (1.0 - fc) / (1.0 + (dist / fd) ** fp)
+        if ch == 0:
+            out0 = f
+        elif ch == 1:
+            out1 = f
+        else:
+            out2 = f
+    return out0, out1, out2
+
+
+@jit_inline
+def _point_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints,
+                  li, level, P, Ld, depth, col, iw, stats):
     """Shadow test toward one light position, with POV-Ray's cache of the last opaque
-    blocker per light (one for first-level rays, one for the rest)."""
-    pi = S[0]
-    slot = 0 if level <= 1 else 1
-    c = cache[slot, li]
+    blocker per light (one slot for first-level rays, one for the rest)."""
+    px, py, pz = P
+    lx, ly, lz = Ld
+    slot = IW_CACHE + 2 * li + (0 if level <= 1 else 1)
+    c = iw[slot]
     if c >= 0:
-        t, s = nearest_hit(pi, S[1], c, px, py, pz, lx, ly, lz, SHADOW_TOLERANCE,
+        t, s = nearest_hit(pi, pf, c, px, py, pz, lx, ly, lz, SHADOW_TOLERANCE,
                            depth - SHADOW_TOLERANCE)
         if t < INF:
             stats[ST_SHADOW_CACHE] += 1
             return 0.0, 0.0, 0.0
-    pi_ = S[0]
     stats[ST_SHADOW] += 1
-    t, p, code = shadow_hit(S, px, py, pz, lx, ly, lz, SHADOW_TOLERANCE,
-                            depth - SHADOW_TOLERANCE, stats)
+    t, p, hcode = query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, P, Ld,
+                        SHADOW_TOLERANCE, depth - SHADOW_TOLERANCE, True, iw, stats)
     if p < 0:
-        return cr, cg, cb
-    if code == -2:
-        if pi_[p, 4] < 0:     # CSG members are not cached (a hit may not be a surface)
-            cache[slot, li] = p
+        return col
+    if hcode == -2:
+        if pi[p, 4] < 0:     # CSG members are not cached (a hit may not be a surface)
+            iw[slot] = p
         return 0.0, 0.0, 0.0
     stats[ST_SHADOW] -= 1
-    return _transmitted_shadow(S, px, py, pz, lx, ly, lz, depth, cr, cg, cb, stats)
+    return _transmitted_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints,
+                               P, Ld, depth, col, iw, stats)
 
 
 @jit
@@ -495,10 +524,13 @@ def _area_sample_pos(L, li, u, v, rng, a1x, a1y, a1z, a2x, a2y, a2z):
 
 
 @jit
-def _area_shadow(S, li, level, px, py, pz, cr, cg, cb, scratch, cache, rng, stats):
+def _area_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints, L,
+                 li, level, P, col, fw, iw, rng, stats):
     """Area light visibility as POV-Ray samples it: the four corners of the grid, split
     into quarters while corners differ (or below the adaptive level), averaged up."""
-    L = S[23]
+    px, py, pz = P
+    cr, cg, cb = col
+
     n1 = int(L[li, L_SIZE1])
     n2 = int(L[li, L_SIZE2])
     a1x, a1y, a1z = L[li, L_AXIS1], L[li, L_AXIS1 + 1], L[li, L_AXIS1 + 2]
@@ -529,42 +561,40 @@ def _area_shadow(S, li, level, px, py, pz, cr, cg, cb, scratch, cache, rng, stat
         a2z *= len1 / l
     ncell = n1 * n2
     for q in range(ncell):
-        scratch[q, 3] = 0.0
+        fw[FW_SCRATCH + 4 * q + 3] = 0.0
     adaptive = int(L[li, L_ADAPTIVE])
     # explicit stack of regions (u1, v1, u2, v2, level) with their weights
-    reg = np.empty((64, 5), np.int64)
-    regw = np.empty(64)
-    reg[0, 0] = 0
-    reg[0, 1] = 0
-    reg[0, 2] = n1 - 1
-    reg[0, 3] = n2 - 1
-    reg[0, 4] = 0
-    regw[0] = 1.0
+    iw[IW_REG + 0] = 0
+    iw[IW_REG + 1] = 0
+    iw[IW_REG + 2] = n1 - 1
+    iw[IW_REG + 3] = n2 - 1
+    iw[IW_REG + 4] = 0
+    fw[FW_REGW] = 1.0
     sp = 1
     rr = 0.0
     rg = 0.0
     rb = 0.0
     while sp > 0:
         sp -= 1
-        u1 = reg[sp, 0]
-        v1 = reg[sp, 1]
-        u2 = reg[sp, 2]
-        v2 = reg[sp, 3]
-        lev = reg[sp, 4]
-        w = regw[sp]
+        u1 = iw[IW_REG + 5 * sp + 0]
+        v1 = iw[IW_REG + 5 * sp + 1]
+        u2 = iw[IW_REG + 5 * sp + 2]
+        v2 = iw[IW_REG + 5 * sp + 3]
+        lev = iw[IW_REG + 5 * sp + 4]
+        w = fw[FW_REGW + sp]
         for corner in range(4):
             u = u1 if (corner == 0 or corner == 2) else u2
             v = v1 if corner < 2 else v2
             cell = u * n2 + v
-            if scratch[cell, 3] == 0.0:
+            if fw[FW_SCRATCH + 4 * cell + 3] == 0.0:
                 jx, jy, jz = _area_sample_pos(L, li, u, v, rng, a1x, a1y, a1z, a2x, a2y, a2z)
                 dx, dy, dz, depth = _light_ray(L, li, px, py, pz, jx, jy, jz)
-                sr, sg, sb = _point_shadow(S, li, level, px, py, pz, dx, dy, dz, depth,
-                                           cr, cg, cb, cache, stats)
-                scratch[cell, 0] = sr
-                scratch[cell, 1] = sg
-                scratch[cell, 2] = sb
-                scratch[cell, 3] = 1.0
+                sr, sg, sb = _point_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints,
+                                           li, level, P, (dx, dy, dz), depth, col, iw, stats)
+                fw[FW_SCRATCH + 4 * cell + 0] = sr
+                fw[FW_SCRATCH + 4 * cell + 1] = sg
+                fw[FW_SCRATCH + 4 * cell + 2] = sb
+                fw[FW_SCRATCH + 4 * cell + 3] = 1.0
         c0 = u1 * n2 + v1
         c1 = u2 * n2 + v1
         c2 = u1 * n2 + v2
@@ -577,8 +607,8 @@ def _area_shadow(S, li, level, px, py, pz, cr, cg, cb, scratch, cache, rng, stat
                 for pa in range(4):
                     qa = c0 if pa == 0 else (c1 if pa == 1 else (c3 if pa == 2 else c2))
                     qb = c1 if pa == 0 else (c3 if pa == 1 else (c2 if pa == 2 else c0))
-                    d = (abs(scratch[qa, 0] - scratch[qb, 0]) + abs(scratch[qa, 1] - scratch[qb, 1])
-                         + abs(scratch[qa, 2] - scratch[qb, 2]))
+                    d = (abs(fw[FW_SCRATCH + 4 * qa + 0] - fw[FW_SCRATCH + 4 * qb + 0]) + abs(fw[FW_SCRATCH + 4 * qa + 1] - fw[FW_SCRATCH + 4 * qb + 1])
+                         + abs(fw[FW_SCRATCH + 4 * qa + 2] - fw[FW_SCRATCH + 4 * qb + 2]))
                     if d > 0.1:
                         split = True
                         break
@@ -589,33 +619,33 @@ def _area_shadow(S, li, level, px, py, pz, cr, cg, cb, scratch, cache, rng, stat
             mv1 = (v1 + v2 + 1) // 2
             for q in range(4):
                 if q == 0:
-                    reg[sp, 0] = u1
-                    reg[sp, 1] = v1
-                    reg[sp, 2] = mu0
-                    reg[sp, 3] = mv0
+                    iw[IW_REG + 5 * sp + 0] = u1
+                    iw[IW_REG + 5 * sp + 1] = v1
+                    iw[IW_REG + 5 * sp + 2] = mu0
+                    iw[IW_REG + 5 * sp + 3] = mv0
                 elif q == 1:
-                    reg[sp, 0] = mu1
-                    reg[sp, 1] = v1
-                    reg[sp, 2] = u2
-                    reg[sp, 3] = mv0
+                    iw[IW_REG + 5 * sp + 0] = mu1
+                    iw[IW_REG + 5 * sp + 1] = v1
+                    iw[IW_REG + 5 * sp + 2] = u2
+                    iw[IW_REG + 5 * sp + 3] = mv0
                 elif q == 2:
-                    reg[sp, 0] = u1
-                    reg[sp, 1] = mv1
-                    reg[sp, 2] = mu0
-                    reg[sp, 3] = v2
+                    iw[IW_REG + 5 * sp + 0] = u1
+                    iw[IW_REG + 5 * sp + 1] = mv1
+                    iw[IW_REG + 5 * sp + 2] = mu0
+                    iw[IW_REG + 5 * sp + 3] = v2
                 else:
-                    reg[sp, 0] = mu1
-                    reg[sp, 1] = mv1
-                    reg[sp, 2] = u2
-                    reg[sp, 3] = v2
-                reg[sp, 4] = lev + 1
-                regw[sp] = w * 0.25
+                    iw[IW_REG + 5 * sp + 0] = mu1
+                    iw[IW_REG + 5 * sp + 1] = mv1
+                    iw[IW_REG + 5 * sp + 2] = u2
+                    iw[IW_REG + 5 * sp + 3] = v2
+                iw[IW_REG + 5 * sp + 4] = lev + 1
+                fw[FW_REGW + sp] = w * 0.25
                 sp += 1
         else:
             q4 = w * 0.25
-            rr += q4 * (scratch[c0, 0] + scratch[c1, 0] + scratch[c2, 0] + scratch[c3, 0])
-            rg += q4 * (scratch[c0, 1] + scratch[c1, 1] + scratch[c2, 1] + scratch[c3, 1])
-            rb += q4 * (scratch[c0, 2] + scratch[c1, 2] + scratch[c2, 2] + scratch[c3, 2])
+            rr += q4 * (fw[FW_SCRATCH + 4 * c0 + 0] + fw[FW_SCRATCH + 4 * c1 + 0] + fw[FW_SCRATCH + 4 * c2 + 0] + fw[FW_SCRATCH + 4 * c3 + 0])
+            rg += q4 * (fw[FW_SCRATCH + 4 * c0 + 1] + fw[FW_SCRATCH + 4 * c1 + 1] + fw[FW_SCRATCH + 4 * c2 + 1] + fw[FW_SCRATCH + 4 * c3 + 1])
+            rb += q4 * (fw[FW_SCRATCH + 4 * c0 + 2] + fw[FW_SCRATCH + 4 * c1 + 2] + fw[FW_SCRATCH + 4 * c2 + 2] + fw[FW_SCRATCH + 4 * c3 + 2])
     return rr, rg, rb
 
 
@@ -702,34 +732,35 @@ def _reflect_dir(dx, dy, dz, nx, ny, nz, rnx, rny, rnz):
 
 
 @jit
-def _push(sf, si, sp, ox, oy, oz, dx, dy, dz, wr, wg, wb, w, level, continued, band):
+def _push(fw, si, sp, ox, oy, oz, dx, dy, dz, wr, wg, wb, w, level, continued, band):
     if sp >= STACK_MAX:
         return sp
-    sf[sp, 0] = ox
-    sf[sp, 1] = oy
-    sf[sp, 2] = oz
-    sf[sp, 3] = dx
-    sf[sp, 4] = dy
-    sf[sp, 5] = dz
-    sf[sp, 6] = wr
-    sf[sp, 7] = wg
-    sf[sp, 8] = wb
-    sf[sp, 9] = w
+    k = FW_SF + SF_WIDTH * sp
+    fw[k] = ox
+    fw[k + 1] = oy
+    fw[k + 2] = oz
+    fw[k + 3] = dx
+    fw[k + 4] = dy
+    fw[k + 5] = dz
+    fw[k + 6] = wr
+    fw[k + 7] = wg
+    fw[k + 8] = wb
+    fw[k + 9] = w
     si[sp, 0] = level
     si[sp, 1] = continued
     si[sp, 2] = band
     return sp + 1
 
 
-@jit
-def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
-    """Colour seen along a camera ray (linear RGB): Whitted recursion on a ray stack."""
-    G = S[24]
-    pi = S[0]
-    pf = S[1]
-    tf = S[18]
-    ints = S[22]
-    L = S[23]
+@jit_inline
+def trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints, L, G, perm,
+          O, D, fw, si, iw, rng, stats):
+    """Colour seen along a camera ray (linear RGB): Whitted recursion on a ray stack.
+
+    Scene arrays come one by one and calls stay under 30 arguments: Python packs longer
+    argument lists into a tuple, which makes Numba reference-count every array per call."""
+    ox, oy, oz = O
+    dx, dy, dz = D
     nlights = L.shape[0]
     max_level = int(G[G_MAX_LEVEL])
     bailout = G[G_BAILOUT]
@@ -739,25 +770,26 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
     acc_r = 0.0
     acc_g = 0.0
     acc_b = 0.0
-    curl = np.empty(MAX_INTERIORS, np.int64)
-    sp = _push(sf, si, 0, ox, oy, oz, dx, dy, dz, 1.0, 1.0, 1.0, 1.0, 0, 0, -1)
+    sp = _push(fw, si, 0, ox, oy, oz, dx, dy, dz, 1.0, 1.0, 1.0, 1.0, 0, 0, -1)
     si[0, 3] = 0
     stats[ST_CAMERA] += 1
     while sp > 0:
         sp -= 1
-        ox, oy, oz = sf[sp, 0], sf[sp, 1], sf[sp, 2]
-        dx, dy, dz = sf[sp, 3], sf[sp, 4], sf[sp, 5]
-        wr, wg, wb = sf[sp, 6], sf[sp, 7], sf[sp, 8]
-        weight = sf[sp, 9]
+        k = FW_SF + SF_WIDTH * sp
+        ox, oy, oz = fw[k], fw[k + 1], fw[k + 2]
+        dx, dy, dz = fw[k + 3], fw[k + 4], fw[k + 5]
+        wr, wg, wb = fw[k + 6], fw[k + 7], fw[k + 8]
+        weight = fw[k + 9]
         level = si[sp, 0]
         continued = si[sp, 1]
         band = si[sp, 2]
         nint = si[sp, 3]
         for q in range(nint):
-            curl[q] = si[sp, 4 + q]
+            iw[IW_CURL + q] = si[sp, 4 + q]
         if level >= max_level or weight < bailout:
             continue
-        t, p, surf = scene_hit(S, ox, oy, oz, dx, dy, dz, MIN_ISECT_DEPTH, INF, stats)
+        t, p, surf = query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, (ox, oy, oz), (dx, dy, dz),
+                           MIN_ISECT_DEPTH, INF, False, iw, stats)
         if p < 0:
             acc_r += wr * G[G_BACKGROUND]
             acc_g += wg * G[G_BACKGROUND + 1]
@@ -773,17 +805,19 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
         if nx * dx + ny * dy + nz * dz > 0.0:
             nx, ny, nz = -nx, -ny, -nz
         tex = pi[p, 1]
-        cr, cg, cb, cf, ct = pigment_at(S, tex, px, py, pz)
-        lnx, lny, lnz = perturb_normal(S, tex, nx, ny, nz, px, py, pz)
-        a = tf[tex]
-        att = 1.0 - cf - ct
+        cr, cg, cb, cf, ctr = _pigment(ti, tf, cmaps, img, iinfo, tex, px, py, pz)
+        if ti[tex, TI_NORMAL] != NRM_NONE:
+            lnx, lny, lnz = _perturb(ti, tf, perm, tex, nx, ny, nz, px, py, pz)
+        else:
+            lnx, lny, lnz = nx, ny, nz
+        att = 1.0 - cf - ctr
         # ambient and emission
-        lr = cr * (a[TF_AMBIENT] * ar + a[TF_EMISSION]) * att
-        lg = cg * (a[TF_AMBIENT + 1] * ag + a[TF_EMISSION + 1]) * att
-        lb = cb * (a[TF_AMBIENT + 2] * ab + a[TF_EMISSION + 2]) * att
-        diffuse = a[TF_DIFFUSE]
-        phong = a[TF_PHONG]
-        spec = a[TF_SPECULAR]
+        lr = cr * (tf[tex, TF_AMBIENT] * ar + tf[tex, TF_EMISSION]) * att
+        lg = cg * (tf[tex, TF_AMBIENT + 1] * ag + tf[tex, TF_EMISSION + 1]) * att
+        lb = cb * (tf[tex, TF_AMBIENT + 2] * ab + tf[tex, TF_EMISSION + 2]) * att
+        diffuse = tf[tex, TF_DIFFUSE]
+        phong = tf[tex, TF_PHONG]
+        spec = tf[tex, TF_SPECULAR]
         if diffuse != 0.0 or phong != 0.0 or spec != 0.0:
             for li in range(nlights):
                 ldx, ldy, ldz, depth = _light_ray(L, li, px, py, pz, 0.0, 0.0, 0.0)
@@ -798,15 +832,17 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                     continue
                 if L[li, L_SHADOWLESS] == 0.0:
                     if L[li, L_AREA] != 0.0:
-                        lcr, lcg, lcb = _area_shadow(S, li, lev, px, py, pz, lcr, lcg, lcb,
-                                                     scratch, cache, rng, stats)
+                        lcr, lcg, lcb = _area_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints, L,
+                                                     li, lev, (px, py, pz), (lcr, lcg, lcb),
+                                                     fw, iw, rng, stats)
                     else:
-                        lcr, lcg, lcb = _point_shadow(S, li, lev, px, py, pz, ldx, ldy, ldz,
-                                                      depth, lcr, lcg, lcb, cache, stats)
+                        lcr, lcg, lcb = _point_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints,
+                                                      li, lev, (px, py, pz), (ldx, ldy, ldz),
+                                                      depth, (lcr, lcg, lcb), iw, stats)
                     if abs(lcr) < EPSILON and abs(lcg) < EPSILON and abs(lcb) < EPSILON:
                         continue
                 if diffuse > 0.0:
-                    br = a[TF_BRILLIANCE]
+                    br = tf[tex, TF_BRILLIANCE]
                     inten = cos_in ** br if br != 1.0 else cos_in
                     inten *= diffuse * att
                     lr += inten * cr * lcr
@@ -818,9 +854,9 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                     ry = dy + k * lny
                     rz = dz + k * lnz
                     c = rx * ldx + ry * ldy + rz * ldz
-                    if c > 0.0 and (a[TF_PHONG_SIZE] < 60.0 or c > 0.0008):
-                        inten = phong * c ** a[TF_PHONG_SIZE]
-                        met = a[TF_METALLIC]
+                    if c > 0.0 and (tf[tex, TF_PHONG_SIZE] < 60.0 or c > 0.0008):
+                        inten = phong * c ** tf[tex, TF_PHONG_SIZE]
+                        met = tf[tex, TF_METALLIC]
                         if met != 0.0:
                             lr += inten * lcr * _metallic_factor(met, cr, cos_in)
                             lg += inten * lcg * _metallic_factor(met, cg, cos_in)
@@ -837,8 +873,8 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                     if hl > 0.0:
                         c = (hx * lnx + hy * lny + hz * lnz) / hl
                         if c > 0.0:
-                            inten = spec * c ** a[TF_INV_ROUGHNESS]
-                            met = a[TF_METALLIC]
+                            inten = spec * c ** tf[tex, TF_INV_ROUGHNESS]
+                            met = tf[tex, TF_METALLIC]
                             if met != 0.0:
                                 ndl = (hx * ldx + hy * ldy + hz * ldz) / hl
                                 lr += inten * lcr * _metallic_factor(met, cr, ndl)
@@ -852,9 +888,9 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
         acc_g += wg * lg
         acc_b += wb * lb
         # --- transmitted component
-        fr = cf * cr + ct
-        fg = cf * cg + ct
-        fb = cf * cb + ct
+        fr = cf * cr + ctr
+        fg = cf * cg + ctr
+        fb = cf * cb + ctr
         trans = min(1.0, abs(0.297 * fr + 0.589 * fg + 0.114 * fb))
         tir = False
         it = pi[p, 3]
@@ -863,26 +899,14 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
             # is the ray inside this interior (leaving it)?
             pos_in = -1
             for q in range(nint):
-                if curl[q] == it:
+                if iw[IW_CURL + q] == it:
                     pos_in = q
             atr = 1.0
             atg = 1.0
             atb = 1.0
             fd = ints[it, IN_FADE_DIST]
             if pos_in >= 0 and abs(fd) > EPSILON:
-                fp = ints[it, IN_FADE_POWER]
-                for ch in range(3):
-                    fc = ints[it, IN_FADE_COLOR + ch]
-                    if fp >= 1000.0:
-                        f = math.exp(-(1.0 - fc) * t / fd)
-                    else:
-                        f = fc + (1.0 - fc) / (1.0 + (t / fd) ** fp)
-                    if ch == 0:
-                        atr = f
-                    elif ch == 1:
-                        atg = f
-                    else:
-                        atb = f
+                atr, atg, atb = _interior_fade(ints, it, t)
             # ior ratio and the interior list of the transmitted ray (POV-Ray's rules)
             obj_ior = ints[it, IN_IOR]
             obj_disp = ints[it, IN_DISPERSION]
@@ -891,12 +915,12 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                 ior = 1.0 / obj_ior
                 disp = 1.0 / obj_disp
                 mode = 1            # append
-            elif curl[nint - 1] == it:
+            elif iw[IW_CURL + nint - 1] == it:
                 if nint == 1:
                     ior = obj_ior
                     disp = obj_disp
                 else:
-                    o2 = curl[nint - 2]
+                    o2 = iw[IW_CURL + nint - 2]
                     ior = obj_ior / ints[o2, IN_IOR]
                     disp = obj_disp / ints[o2, IN_DISPERSION]
                 mode = 2            # remove
@@ -905,7 +929,7 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                 disp = 1.0
                 mode = 2
             else:
-                o2 = curl[nint - 1]
+                o2 = iw[IW_CURL + nint - 1]
                 ior = ints[o2, IN_IOR] / obj_ior
                 disp = ints[o2, IN_DISPERSION] / obj_disp
                 mode = 1
@@ -915,9 +939,9 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
             if abs(ior - 1.0) < EPSILON and abs(disp - 1.0) < EPSILON:
                 stats[ST_TRANSMIT] += 1
                 start = sp
-                sp = _push(sf, si, sp, px, py, pz, dx, dy, dz, twr, twg, twb, new_w,
+                sp = _push(fw, si, sp, px, py, pz, dx, dy, dz, twr, twg, twb, new_w,
                            lev, 1, band)
-                _copy_interiors(si, curl, start, sp, nint, it, mode, pos_in)
+                _copy_interiors(si, iw, start, sp, nint, it, mode, pos_in)
             else:
                 n = dx * lnx + dy * lny + dz * lnz
                 if n <= 0.0:
@@ -937,9 +961,9 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                         tir = True
                         rx, ry, rz = _reflect_dir(dx, dy, dz, lnx, lny, lnz, nx, ny, nz)
                         start = sp
-                        sp = _push(sf, si, sp, px, py, pz, rx, ry, rz, wr * atr, wg * atg,
+                        sp = _push(fw, si, sp, px, py, pz, rx, ry, rz, wr * atr, wg * atg,
                                    wb * atb, new_w, lev, 0, band)
-                        _copy_interiors(si, curl, start, sp, nint, it, 0, pos_in)
+                        _copy_interiors(si, iw, start, sp, nint, it, 0, pos_in)
                     else:
                         stats[ST_REFRACT] += 1
                         k = bior * n - math.sqrt(tt)
@@ -948,9 +972,9 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                         rz = bior * dz + k * qz
                         ln = math.sqrt(rx * rx + ry * ry + rz * rz)
                         start = sp
-                        sp = _push(sf, si, sp, px, py, pz, rx / ln, ry / ln, rz / ln,
+                        sp = _push(fw, si, sp, px, py, pz, rx / ln, ry / ln, rz / ln,
                                    twr, twg, twb, new_w, lev, 0, band)
-                        _copy_interiors(si, curl, start, sp, nint, it, mode, pos_in)
+                        _copy_interiors(si, iw, start, sp, nint, it, mode, pos_in)
                 else:
                     # dispersion: one refracted ray per spectral band, tinted by its hue
                     for b in range(nsamp):
@@ -961,9 +985,9 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                         if tt < 0.0:
                             stats[ST_TIR] += 1
                             rx, ry, rz = _reflect_dir(dx, dy, dz, lnx, lny, lnz, nx, ny, nz)
-                            sp = _push(sf, si, sp, px, py, pz, rx, ry, rz, twr * hr / nsamp,
+                            sp = _push(fw, si, sp, px, py, pz, rx, ry, rz, twr * hr / nsamp,
                                        twg * hg / nsamp, twb * hb / nsamp, new_w, lev, 0, b)
-                            _copy_interiors(si, curl, start, sp, nint, it, 0, pos_in)
+                            _copy_interiors(si, iw, start, sp, nint, it, 0, pos_in)
                         else:
                             stats[ST_REFRACT] += 1
                             k = bior * n - math.sqrt(tt)
@@ -971,33 +995,33 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                             ry = bior * dy + k * qy
                             rz = bior * dz + k * qz
                             ln = math.sqrt(rx * rx + ry * ry + rz * rz)
-                            sp = _push(sf, si, sp, px, py, pz, rx / ln, ry / ln, rz / ln,
+                            sp = _push(fw, si, sp, px, py, pz, rx / ln, ry / ln, rz / ln,
                                        twr * hr / nsamp, twg * hg / nsamp, twb * hb / nsamp,
                                        new_w, lev, 0, b)
-                            _copy_interiors(si, curl, start, sp, nint, it, mode, pos_in)
+                            _copy_interiors(si, iw, start, sp, nint, it, mode, pos_in)
         # --- reflected component (skipped after total internal reflection)
         if not tir:
             cos_i = -(dx * lnx + dy * lny + dz * lnz)
-            if a[TF_FRESNEL] != 0.0:
+            if tf[tex, TF_FRESNEL] != 0.0:
                 rel = 1.0 / ints[it, IN_IOR] if nint == 0 else ints[it, IN_IOR]
                 f = _fresnel(cos_i, rel)
-                rfr = f * a[TF_REFL_MAX] + (1.0 - f) * a[TF_REFL_MIN]
-                rfg = f * a[TF_REFL_MAX + 1] + (1.0 - f) * a[TF_REFL_MIN + 1]
-                rfb = f * a[TF_REFL_MAX + 2] + (1.0 - f) * a[TF_REFL_MIN + 2]
+                rfr = f * tf[tex, TF_REFL_MAX] + (1.0 - f) * tf[tex, TF_REFL_MIN]
+                rfg = f * tf[tex, TF_REFL_MAX + 1] + (1.0 - f) * tf[tex, TF_REFL_MIN + 1]
+                rfb = f * tf[tex, TF_REFL_MAX + 2] + (1.0 - f) * tf[tex, TF_REFL_MIN + 2]
                 rw = weight * max(rfr, max(rfg, rfb))
             else:
-                rw = weight * max(max(a[TF_REFL_MAX], max(a[TF_REFL_MAX + 1], a[TF_REFL_MAX + 2])),
-                                  max(a[TF_REFL_MIN], max(a[TF_REFL_MIN + 1], a[TF_REFL_MIN + 2])))
-                fo = a[TF_REFL_FALLOFF]
+                rw = weight * max(max(tf[tex, TF_REFL_MAX], max(tf[tex, TF_REFL_MAX + 1], tf[tex, TF_REFL_MAX + 2])),
+                                  max(tf[tex, TF_REFL_MIN], max(tf[tex, TF_REFL_MIN + 1], tf[tex, TF_REFL_MIN + 2])))
+                fo = tf[tex, TF_REFL_FALLOFF]
                 frac = (1.0 - cos_i) ** fo if abs(fo - 1.0) > EPSILON else 1.0 - cos_i
                 if abs(frac) < EPSILON:
                     frac = 0.0
                 elif abs(frac - 1.0) < EPSILON:
                     frac = 1.0
-                rfr = frac * a[TF_REFL_MAX] + (1.0 - frac) * a[TF_REFL_MIN]
-                rfg = frac * a[TF_REFL_MAX + 1] + (1.0 - frac) * a[TF_REFL_MIN + 1]
-                rfb = frac * a[TF_REFL_MAX + 2] + (1.0 - frac) * a[TF_REFL_MIN + 2]
-            rm = a[TF_REFL_METALLIC]
+                rfr = frac * tf[tex, TF_REFL_MAX] + (1.0 - frac) * tf[tex, TF_REFL_MIN]
+                rfg = frac * tf[tex, TF_REFL_MAX + 1] + (1.0 - frac) * tf[tex, TF_REFL_MIN + 1]
+                rfb = frac * tf[tex, TF_REFL_MAX + 2] + (1.0 - frac) * tf[tex, TF_REFL_MIN + 2]
+            rm = tf[tex, TF_REFL_METALLIC]
             if rm != 0.0:
                 rfr *= _metallic_factor(rm, cr, cos_i)
                 rfg *= _metallic_factor(rm, cg, cos_i)
@@ -1006,30 +1030,29 @@ def trace(S, ox, oy, oz, dx, dy, dz, sf, si, scratch, cache, rng, stats):
                 stats[ST_REFLECT] += 1
                 rx, ry, rz = _reflect_dir(dx, dy, dz, lnx, lny, lnz, nx, ny, nz)
                 start = sp
-                sp = _push(sf, si, sp, px, py, pz, rx, ry, rz, wr * rfr, wg * rfg, wb * rfb,
+                sp = _push(fw, si, sp, px, py, pz, rx, ry, rz, wr * rfr, wg * rfg, wb * rfb,
                            rw, lev, 0, band)
-                _copy_interiors(si, curl, start, sp, nint, it, 0, -1)
+                _copy_interiors(si, iw, start, sp, nint, it, 0, -1)
     return acc_r, acc_g, acc_b
 
 
 @jit
-def _copy_interiors(si, curl, start, end, nint, it, mode, pos_in):
-    """Interior list of newly pushed rays [start, end): the parent's list ``curl`` with
-    ``it`` appended (mode 1) or its last occurrence removed (mode 2)."""
+def _copy_interiors(si, iw, start, end, nint, it, mode, pos_in):
+    """Interior list of newly pushed rays [start, end): the parent's list (in iw at
+    IW_CURL) with ``it`` appended (mode 1) or its last occurrence removed (mode 2)."""
     if end <= start:
         return
-    n = nint
     skip = -1
     if mode == 2:
-        for q in range(n - 1, -1, -1):
-            if curl[q] == it:
+        for q in range(nint - 1, -1, -1):
+            if iw[IW_CURL + q] == it:
                 skip = q
                 break
     for r in range(start, end):
         m = 0
-        for q in range(n):
+        for q in range(nint):
             if q != skip:
-                si[r, 4 + m] = curl[q]
+                si[r, 4 + m] = iw[IW_CURL + q]
                 m += 1
         if mode == 1 and m < MAX_INTERIORS:
             si[r, 4 + m] = it
