@@ -3,6 +3,7 @@ their queries.  Light positions and spot directions are stored in eye coordinate
 transformed by the modelview matrix at the time of the call."""
 import numpy as np
 
+from softgl.constant import IntConstant
 from softgl.engine import context as _cx
 from softgl.engine import display_list as _dl
 from softgl.engine import immediate as _im
@@ -15,7 +16,11 @@ from softgl.GL._command import (GL_INVALID_ENUM, GL_INVALID_VALUE, command, fail
 __all__ = ["glLightf", "glLighti", "glLightfv", "glLightiv", "glLightModelf", "glLightModeli",
            "glLightModelfv", "glLightModeliv", "glMaterialf", "glMateriali", "glMaterialfv",
            "glMaterialiv", "glColorMaterial", "glGetLightfv", "glGetLightiv",
-           "glGetMaterialfv", "glGetMaterialiv", "glLight", "glMaterial", "glLightModel"]
+           "glGetMaterialfv", "glGetMaterialiv", "glLight", "glMaterial", "glLightModel",
+           "SOFTGL_PHONG_SHADING"]
+
+# softgl extension: glEnable(SOFTGL_PHONG_SHADING) lights every fragment (engine/phong.py)
+SOFTGL_PHONG_SHADING = IntConstant("SOFTGL_PHONG_SHADING", S.SOFTGL_PHONG_SHADING)
 
 _LIGHT_VECTORS = {C.GL_AMBIENT: "ambient", C.GL_DIFFUSE: "diffuse", C.GL_SPECULAR: "specular",
                   C.GL_POSITION: "position", C.GL_SPOT_DIRECTION: "spot_direction"}

@@ -1,13 +1,13 @@
 """The fragment pipeline: one function that fixes the order of §3.8-§4.1 for a span.
 
-    polygon stipple -> texturing -> colour sum -> fog -> coverage (antialiasing)
+    polygon stipple -> [Phong shading] -> texturing -> colour sum -> fog -> coverage (AA)
     -> [scissor: the rasterizers clip spans to the scissor box]
     -> alpha test -> stencil test -> depth test -> blending | logic op -> dither
     -> colour mask -> write to every draw buffer
 
 Every rasterizer (triangles, lines, points, pixel rectangles) hands its fragments to
-`shade_span` a row-run at a time.  The stages live in their own modules: texture.py,
-fog.py, fragment_tests.py, blend.py.
+`shade_span` a row-run at a time.  The stages live in their own modules: phong.py,
+texture.py, fog.py, fragment_tests.py, blend.py.
 """
 import numpy as np
 from numba import njit
@@ -16,6 +16,7 @@ from softgl.engine import blend as B
 from softgl.engine import fog as FOG
 from softgl.engine import fragment_state as F
 from softgl.engine import fragment_tests as T
+from softgl.engine import phong as PH
 from softgl.engine import texture as TEX
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
@@ -52,7 +53,8 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
             if not (stipple[srow + (xs >> 3)] >> (7 - (xs & 7))) & 1:
                 mask[i] = 0
     units = fsi[F.TEXTURE_UNITS_ON]
-    shading_needed = (units != 0 or fsi[F.COLOR_SUM] != 0 or fsi[F.FOG] != 0 or use_cov)
+    shading_needed = (units != 0 or fsi[F.COLOR_SUM] != 0 or fsi[F.FOG] != 0 or use_cov
+                      or fsi[F.PHONG_SLOT] != 0)
     if const_color and fsi[F.SIMPLE_WRITE] and not shading_needed:
         # fastest path: flat colour, no per-fragment colour work, plain tests
         if fsi[F.DEPTH_TEST]:
@@ -66,6 +68,9 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
         return
     if const_color:
         fill_constant_color(n, rgba, const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3])
+    # per-fragment lighting (softgl's Phong shading): the colour from the lighting equation
+    if fsi[F.PHONG_SLOT] != 0:
+        PH.shade_fragments(n, rgba, var, mask, fsi, fsf)
     # texturing (§3.8): each enabled unit combines its texel with the running colour
     if units != 0:
         TEX.apply_units(n, x0, y, rgba, var, planes, mask, fsi, fsf, tex_images, tex_desc,

@@ -30,14 +30,18 @@ COVERAGE = 38                  # antialiasing coverage multiplies alpha
 ALPHA_BITS = 39                # 0 when the colour buffers have no alpha
 ANY_COLOR_WRITE = 40           # 0 when colour writes are off entirely
 TEX_SLOT0 = 41                 # varying slot of unit 0's (s, t, r, q); unit u at TEX_SLOT0 + u
-FSI_SIZE = 48
+# per-fragment Phong shading (engine/phong.py): first varying slot (0: off), lights, mode
+# bits and colour-material bits (front | back << 4) of engine/lighting.py
+PHONG_SLOT, PHONG_LIGHTS, PHONG_MODE, PHONG_COLOR_MATERIAL = 56, 57, 58, 59
+FSI_SIZE = 64
 
 # ---- float state (fsf)
 ALPHA_REF = 0
 BLEND_COLOR = 1                # 4 values
 FOG_COLOR = 5                  # 4 values
 FOG_DENSITY, FOG_START, FOG_END = 9, 10, 11
-FSF_SIZE = 16
+LIGHTING_BASE = 64             # Phong shading: lights and materials (engine/phong.py)
+FSF_SIZE = 384
 
 # GL comparison functions in the order of their token values (GL_NEVER = 0x200 ... GL_ALWAYS)
 FUNC_NEVER, FUNC_LESS, FUNC_EQUAL, FUNC_LEQUAL = 0, 1, 2, 3
@@ -121,6 +125,9 @@ def pack(ctx, scissor_rect, varying_layout):
             units |= 1 << u
             fsi[TEX_SLOT0 + u] = slot
     fsi[TEXTURE_UNITS_ON] = units
+    if getattr(varying_layout, "phong", -1) >= 0:
+        from softgl.engine import phong
+        phong.pack(ctx, varying_layout, fsi, fsf)
     fsi[SIMPLE_WRITE] = (not fsi[ALPHA_TEST] and not stencil_on and not blend_on
                          and not logic_on and mask == 15)
     return fsi, fsf

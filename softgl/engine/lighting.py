@@ -97,52 +97,61 @@ class LitColors:
 
 
 # ------------------------------------------------------------------- the equation
-@njit(**_JIT)
+@njit(inline="always", **_JIT)
 def _positive(x):
     """max(x, 0) with NaN -> 0 (as the reference's MAX and LIT do)."""
     return x if x > np.float32(0.0) else np.float32(0.0)
 
 
-@njit(**_JIT)
-def _clamp01(x):
+@njit(inline="always", **_JIT)
+def clamp01(x):
     """Clamp a colour component to [0, 1]; NaN becomes 0."""
     if x > np.float32(1.0):
         return np.float32(1.0)
     return x if x > np.float32(0.0) else np.float32(0.0)
 
 
-@njit(**_JIT)
-def light_point(px, py, pz, nx, ny, nz, mat, cr, cg, cb, ca, cm, lights, ambient, mode):
+@njit(inline="always", **_JIT)
+def light_point(px, py, pz, nx, ny, nz, materials, row, face, cr, cg, cb, ca, cm, lights,
+                ambient, mode):
     """The lighting equation at one point (float32 throughout).
 
     (px, py, pz): eye position (not divided by w); (nx, ny, nz): eye-space normal, as it
-    is to be used (normalised or not, negated for a back face); mat: the face's packed
-    material; (cr, cg, cb, ca): the vertex colour, used for the parameters in cm
-    (CM_* bits); lights: (L, LIGHT_SIZE) enabled lights; ambient: the light model's
-    ambient colour (4); mode: mode bits.
+    is to be used (normalised or not, negated for a back face); materials[row, face]:
+    the packed material (face 0 front, 1 back); (cr, cg, cb, ca): the vertex colour,
+    used for the parameters in cm (CM_* bits); lights: (L, LIGHT_SIZE) enabled lights;
+    ambient: the light model's ambient colour (4); mode: mode bits.
 
     Returns the unclamped (r, g, b, a) primary colour and (r, g, b) specular sum; without
     SEPARATE_SPECULAR the specular sum is already in the primary colour (and 0)."""
     f0 = np.float32(0.0)
     f1 = np.float32(1.0)
     # material, with the vertex colour in place of the tracked parameters
+    mt = materials
     if cm & CM_AMBIENT:
         mar, mag, mab = cr, cg, cb
     else:
-        mar, mag, mab = mat[M_AMBIENT], mat[M_AMBIENT + 1], mat[M_AMBIENT + 2]
+        mar = mt[row, face, M_AMBIENT]
+        mag = mt[row, face, M_AMBIENT + 1]
+        mab = mt[row, face, M_AMBIENT + 2]
     if cm & CM_DIFFUSE:
         mdr, mdg, mdb, mda = cr, cg, cb, ca
     else:
-        mdr, mdg, mdb, mda = mat[M_DIFFUSE], mat[M_DIFFUSE + 1], mat[M_DIFFUSE + 2], mat[M_DIFFUSE + 3]
+        mdr, mdg = mt[row, face, M_DIFFUSE], mt[row, face, M_DIFFUSE + 1]
+        mdb, mda = mt[row, face, M_DIFFUSE + 2], mt[row, face, M_DIFFUSE + 3]
     if cm & CM_SPECULAR:
         msr, msg, msb = cr, cg, cb
     else:
-        msr, msg, msb = mat[M_SPECULAR], mat[M_SPECULAR + 1], mat[M_SPECULAR + 2]
+        msr = mt[row, face, M_SPECULAR]
+        msg = mt[row, face, M_SPECULAR + 1]
+        msb = mt[row, face, M_SPECULAR + 2]
     if cm & CM_EMISSION:
         mer, meg, meb = cr, cg, cb
     else:
-        mer, meg, meb = mat[M_EMISSION], mat[M_EMISSION + 1], mat[M_EMISSION + 2]
-    shininess = mat[M_SHININESS]
+        mer = mt[row, face, M_EMISSION]
+        meg = mt[row, face, M_EMISSION + 1]
+        meb = mt[row, face, M_EMISSION + 2]
+    shininess = materials[row, face, M_SHININESS]
     # the scene colour: emission + global ambient x material ambient
     r = ambient[0] * mar + mer
     g = ambient[1] * mag + meg
@@ -161,30 +170,31 @@ def light_point(px, py, pz, nx, ny, nz, mat, cr, cg, cb, ca, cm, lights, ambient
         einv = f1 / np.float32(math.sqrt(e2))      # a vertex at the eye: inf -> NaN -> unlit
         ex, ey, ez = -px * einv, -py * einv, -pz * einv
     for i in range(lights.shape[0]):
-        lt = lights[i]
         dist_inv = f0
-        if lt[L_POSITIONAL] != f0:
-            vx = lt[L_POSITION] - px
-            vy = lt[L_POSITION + 1] - py
-            vz = lt[L_POSITION + 2] - pz
+        if lights[i, L_POSITIONAL] != f0:
+            vx = lights[i, L_POSITION] - px
+            vy = lights[i, L_POSITION + 1] - py
+            vz = lights[i, L_POSITION + 2] - pz
             dist_inv = f1 / np.float32(math.sqrt(vx * vx + vy * vy + vz * vz))
             vx *= dist_inv
             vy *= dist_inv
             vz *= dist_inv
         else:
-            vx, vy, vz = lt[L_DIRECTION], lt[L_DIRECTION + 1], lt[L_DIRECTION + 2]
+            vx = lights[i, L_DIRECTION]
+            vy = lights[i, L_DIRECTION + 1]
+            vz = lights[i, L_DIRECTION + 2]
         att = f1
-        if lt[L_SPOT] != f0:
-            spot = -(vx * lt[L_SPOT_DIRECTION] + vy * lt[L_SPOT_DIRECTION + 1]
-                     + vz * lt[L_SPOT_DIRECTION + 2])
-            if lt[L_COS_CUTOFF] < spot:
-                att = np.float32(math.pow(abs(spot), lt[L_SPOT_EXPONENT]))
+        if lights[i, L_SPOT] != f0:
+            spot = -(vx * lights[i, L_SPOT_DIRECTION] + vy * lights[i, L_SPOT_DIRECTION + 1]
+                     + vz * lights[i, L_SPOT_DIRECTION + 2])
+            if lights[i, L_COS_CUTOFF] < spot:
+                att = np.float32(math.pow(abs(spot), lights[i, L_SPOT_EXPONENT]))
             else:
                 att = f0
-        if lt[L_ATTENUATED] != f0 and lt[L_POSITIONAL] != f0:
+        if lights[i, L_ATTENUATED] != f0 and lights[i, L_POSITIONAL] != f0:
             d = f1 / dist_inv
-            den = (lt[L_ATTENUATION] * (dist_inv * d) + lt[L_ATTENUATION + 1] * d
-                   + lt[L_ATTENUATION + 2] * (d * d))
+            den = (lights[i, L_ATTENUATION] * (dist_inv * d) + lights[i, L_ATTENUATION + 1] * d
+                   + lights[i, L_ATTENUATION + 2] * (d * d))
             att = att * (f1 / den)
         nl = nx * vx + ny * vy + nz * vz
         diffuse = _positive(nl) * att
@@ -200,11 +210,11 @@ def light_point(px, py, pz, nx, ny, nz, mat, cr, cg, cb, ca, cm, lights, ambient
                 else:
                     if local:
                         hx, hy, hz = vx + ex, vy + ey, vz + ez
-                    elif lt[L_POSITIONAL] != f0:
+                    elif lights[i, L_POSITIONAL] != f0:
                         hx, hy, hz = vx, vy, vz + f1
                     else:
-                        hx, hy, hz = lt[L_HALF], lt[L_HALF + 1], lt[L_HALF + 2]
-                    if local or lt[L_POSITIONAL] != f0:
+                        hx, hy, hz = lights[i, L_HALF], lights[i, L_HALF + 1], lights[i, L_HALF + 2]
+                    if local or lights[i, L_POSITIONAL] != f0:
                         hinv = f1 / np.float32(math.sqrt(hx * hx + hy * hy + hz * hz))
                         hx *= hinv
                         hy *= hinv
@@ -212,24 +222,24 @@ def light_point(px, py, pz, nx, ny, nz, mat, cr, cg, cb, ca, cm, lights, ambient
                     cosine = nx * hx + ny * hy + nz * hz
                 if cosine > f0:
                     specular = np.float32(math.pow(cosine, shininess)) * att
-        r += att * (lt[L_AMBIENT] * mar)
-        g += att * (lt[L_AMBIENT + 1] * mag)
-        b += att * (lt[L_AMBIENT + 2] * mab)
-        r += diffuse * (lt[L_DIFFUSE] * mdr)
-        g += diffuse * (lt[L_DIFFUSE + 1] * mdg)
-        b += diffuse * (lt[L_DIFFUSE + 2] * mdb)
+        r += att * (lights[i, L_AMBIENT] * mar)
+        g += att * (lights[i, L_AMBIENT + 1] * mag)
+        b += att * (lights[i, L_AMBIENT + 2] * mab)
+        r += diffuse * (lights[i, L_DIFFUSE] * mdr)
+        g += diffuse * (lights[i, L_DIFFUSE + 1] * mdg)
+        b += diffuse * (lights[i, L_DIFFUSE + 2] * mdb)
         if separate:
-            sr += specular * (lt[L_SPECULAR] * msr)
-            sg += specular * (lt[L_SPECULAR + 1] * msg)
-            sb += specular * (lt[L_SPECULAR + 2] * msb)
+            sr += specular * (lights[i, L_SPECULAR] * msr)
+            sg += specular * (lights[i, L_SPECULAR + 1] * msg)
+            sb += specular * (lights[i, L_SPECULAR + 2] * msb)
         else:
-            r += specular * (lt[L_SPECULAR] * msr)
-            g += specular * (lt[L_SPECULAR + 1] * msg)
-            b += specular * (lt[L_SPECULAR + 2] * msb)
+            r += specular * (lights[i, L_SPECULAR] * msr)
+            g += specular * (lights[i, L_SPECULAR + 1] * msg)
+            b += specular * (lights[i, L_SPECULAR + 2] * msb)
     return r, g, b, mda, sr, sg, sb
 
 
-@njit(**_JIT)
+@njit(inline="always", **_JIT)
 def eye_normal(normal, j, nmat, scale, mode):
     """Row j of normal in eye coordinates: times the inverse transpose nmat, then
     normalised (NORMALIZE) or scaled (RESCALE_NORMAL)."""
@@ -277,29 +287,29 @@ def light_vertices(eye, normal, color, nmat, scale, lights, ambient, materials, 
         ci = i * cstep
         cr, cg, cb, ca = color[ci, 0], color[ci, 1], color[ci, 2], color[ci, 3]
         m = mat_index[i * mstep]
-        r, g, b, a, sr, sg, sb = light_point(px, py, pz, nx, ny, nz, materials[m, 0],
+        r, g, b, a, sr, sg, sb = light_point(px, py, pz, nx, ny, nz, materials, m, 0,
                                              cr, cg, cb, ca, cm_front, lights, ambient, mode)
-        front[i, 0] = _clamp01(r)
-        front[i, 1] = _clamp01(g)
-        front[i, 2] = _clamp01(b)
-        front[i, 3] = _clamp01(a)
+        front[i, 0] = clamp01(r)
+        front[i, 1] = clamp01(g)
+        front[i, 2] = clamp01(b)
+        front[i, 3] = clamp01(a)
         if sep:
-            front_sec[i, 0] = _clamp01(sr)
-            front_sec[i, 1] = _clamp01(sg)
-            front_sec[i, 2] = _clamp01(sb)
+            front_sec[i, 0] = clamp01(sr)
+            front_sec[i, 1] = clamp01(sg)
+            front_sec[i, 2] = clamp01(sb)
             front_sec[i, 3] = np.float32(1.0)
         if two:
-            r, g, b, a, sr, sg, sb = light_point(px, py, pz, -nx, -ny, -nz, materials[m, 1],
+            r, g, b, a, sr, sg, sb = light_point(px, py, pz, -nx, -ny, -nz, materials, m, 1,
                                                  cr, cg, cb, ca, cm_back, lights, ambient,
                                                  mode)
-            back[i, 0] = _clamp01(r)
-            back[i, 1] = _clamp01(g)
-            back[i, 2] = _clamp01(b)
-            back[i, 3] = _clamp01(a)
+            back[i, 0] = clamp01(r)
+            back[i, 1] = clamp01(g)
+            back[i, 2] = clamp01(b)
+            back[i, 3] = clamp01(a)
             if sep:
-                back_sec[i, 0] = _clamp01(sr)
-                back_sec[i, 1] = _clamp01(sg)
-                back_sec[i, 2] = _clamp01(sb)
+                back_sec[i, 0] = clamp01(sr)
+                back_sec[i, 1] = clamp01(sg)
+                back_sec[i, 2] = clamp01(sb)
                 back_sec[i, 3] = np.float32(1.0)
 
 

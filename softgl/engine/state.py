@@ -12,6 +12,10 @@ import numpy as np
 from softgl.GL import constants as C
 
 MAX_LIGHTS = 8
+
+# softgl's own capability (an enum value no Khronos header uses): per-fragment Phong
+# shading, engine/phong.py
+SOFTGL_PHONG_SHADING = 0x1F5A0
 MAX_CLIP_PLANES = 6
 MAX_TEXTURE_UNITS = 4
 MAX_MODELVIEW_STACK_DEPTH = 32
@@ -218,6 +222,7 @@ GLOBAL_CAPS = {
     C.GL_COLOR_TABLE: False, C.GL_CONVOLUTION_1D: False, C.GL_CONVOLUTION_2D: False,
     C.GL_SEPARABLE_2D: False, C.GL_HISTOGRAM: False, C.GL_MINMAX: False,
     C.GL_POST_CONVOLUTION_COLOR_TABLE: False, C.GL_POST_COLOR_MATRIX_COLOR_TABLE: False,
+    SOFTGL_PHONG_SHADING: False,
 }
 for _i in range(MAX_LIGHTS):
     GLOBAL_CAPS[C.GL_LIGHT0 + _i] = False
@@ -236,7 +241,7 @@ CAPS_OF_GROUP = {
                             C.GL_INDEX_LOGIC_OP),
     C.GL_DEPTH_BUFFER_BIT: (C.GL_DEPTH_TEST,),
     C.GL_FOG_BIT: (C.GL_FOG,),
-    C.GL_LIGHTING_BIT: (C.GL_LIGHTING, C.GL_COLOR_MATERIAL) + tuple(
+    C.GL_LIGHTING_BIT: (C.GL_LIGHTING, C.GL_COLOR_MATERIAL, SOFTGL_PHONG_SHADING) + tuple(
         C.GL_LIGHT0 + i for i in range(MAX_LIGHTS)),
     C.GL_LINE_BIT: (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE),
     C.GL_POINT_BIT: (C.GL_POINT_SMOOTH, C.GL_POINT_SPRITE),
@@ -270,7 +275,7 @@ ATTRIB_GROUPS = {
     C.GL_LIGHTING_BIT: ("shade_model", "color_material_face", "color_material_parameter",
                         "lights", "materials", "light_model_ambient",
                         "light_model_local_viewer", "light_model_two_side",
-                        "light_model_color_control"),
+                        "light_model_color_control", "phong_reflection"),
     C.GL_FOG_BIT: ("fog_color", "fog_index", "fog_density", "fog_start", "fog_end",
                    "fog_mode", "fog_coord_src"),
     C.GL_DEPTH_BUFFER_BIT: ("depth_func", "depth_clear_value", "depth_writemask"),
@@ -361,6 +366,7 @@ class State:
         self.light_model_local_viewer = False
         self.light_model_two_side = False
         self.light_model_color_control = C.GL_SINGLE_COLOR
+        self.phong_reflection = 0          # softgl Phong shading: 0 Blinn (n.h), 1 Phong (R.V)
         # -- rasterization (Table 6.14)
         self.point_size = 1.0
         self.point_size_min = 0.0

@@ -11,6 +11,7 @@ import numpy as np
 
 from softgl.GL import constants as C
 from softgl.engine import lighting
+from softgl.engine import phong as phong_shading
 from softgl.engine import texgen
 
 TEXTURE_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP)
@@ -37,12 +38,16 @@ class VertexBatch:
 class VaryingLayout:
     """Which varying slots hold what: colour is always slots 0..3."""
 
-    def __init__(self, secondary=False, tex_units=(), fog=False, units=4):
+    def __init__(self, secondary=False, tex_units=(), fog=False, units=4, phong=False):
         k = 4
         self.secondary = -1
         if secondary:
             self.secondary = k
             k += 4
+        self.phong = -1                 # eye position, normal, face (engine/phong.py)
+        if phong:
+            self.phong = k
+            k += phong_shading.PHONG_SLOTS
         self.tex = [-1] * units
         for u in tex_units:
             self.tex[u] = k
@@ -91,11 +96,17 @@ def process(ctx, batch):
     separate_specular = lit and st.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR
     secondary = separate_specular or (en[C.GL_COLOR_SUM] and not lit)
     fog = en[C.GL_FOG]
-    layout = VaryingLayout(secondary, tex_units, fog, len(st.texture_units))
+    per_fragment = lit and phong_shading.active(ctx, batch)
+    layout = VaryingLayout(secondary, tex_units, fog, len(st.texture_units), per_fragment)
     var = np.empty((n, layout.size), np.float32)
     back = np.zeros((1, 4), np.float32)
     two_sided = False
-    if lit:
+    if per_fragment:
+        res = phong_shading.vertex_varyings(ctx, batch, eye, mv, var, layout)
+        if res is not None:
+            two_sided = True
+            back = res
+    elif lit:
         res = lighting.shade_vertices(ctx, batch, eye, mv)
         var[:, 0:4] = res.front
         if layout.secondary >= 0:
