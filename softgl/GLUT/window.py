@@ -470,7 +470,7 @@ def glutGet(state):
         return 8 if fb.has_stencil else 0
     if s in (G.GLUT_WINDOW_ACCUM_RED_SIZE, G.GLUT_WINDOW_ACCUM_GREEN_SIZE,
              G.GLUT_WINDOW_ACCUM_BLUE_SIZE, G.GLUT_WINDOW_ACCUM_ALPHA_SIZE):
-        return 32 if fb.has_accum else 0
+        return 16 if fb.has_accum else 0
     if s == G.GLUT_WINDOW_NUM_SAMPLES:
         return 0
     if s == G.GLUT_WINDOW_PARENT:

@@ -1,43 +1,156 @@
-"""The accumulation buffer (§4.2.4): glAccum's five operations on float RGBA.
+"""The accumulation buffer (§4.2.4): glAccum's five operations and glClear of the buffer.
 
-The buffer holds float32 per channel (more than the 16 bits the issue asks); ACCUM and LOAD
-read the colour buffer selected by glReadBuffer, RETURN writes every draw buffer,
-clamped to [0, 1], through the colour write mask; all five respect the scissor box.
+The buffer holds 16-bit signed normalized values per channel (value = stored / 32767, range
+[-1, 1]), as Mesa's accumulation renderbuffer does, so GL_ACCUM_*_BITS are 16 and images
+agree with Mesa's to the last bit in range.  Where Mesa's 16-bit integers wrap around on
+overflow (the spec leaves out-of-range results undefined), softgl saturates at -1 and +1.
+
+    ACCUM  a += value * c        c: the colour buffer selected by glReadBuffer
+    LOAD   a  = value * c
+    ADD    a += value
+    MULT   a *= value
+    RETURN every draw buffer = clamp(value * a, 0, 1), through the colour write mask
+
+All five act only inside the scissor box (when enabled).
+
+Mesa 22 (the reference, llvmpipe and softpipe alike) treats the window's colour buffer as
+sRGB-encoded in glAccum: red, green and blue are decoded to linear light when ACCUM and LOAD
+read them and encoded again when RETURN writes them (alpha stays linear).  The buffer thus
+averages in linear light — jittered antialiasing and motion blur come out gamma-correct —
+and glClearAccum(0.3, ...) followed by RETURN gives 0.584, not 0.3.  softgl does the same
+(LINEAR_LIGHT) so that programs look as on Mesa; a LOAD followed by a RETURN still gives the
+colour back unchanged.
 """
 import numpy as np
+from numba import njit
 
 from softgl.GL import constants as C
 
+SNORM_MAX = 32767                  # the stored value of +1.0
+ACCUM_BITS = 16
+LINEAR_LIGHT = True                # decode/encode sRGB at the colour buffer, as Mesa 22
+_JIT = dict(cache=True, error_model="numpy", nogil=True)
+
+
+def _srgb_decode_table():
+    """Linear light of each 8-bit sRGB code (IEC 61966-2-1)."""
+    c = np.arange(256) / 255.0
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def _srgb_encode(x):
+    x = np.clip(x, 0.0, 1.0)
+    return np.where(x <= 0.0031308, x * 12.92, 1.055 * x ** (1 / 2.4) - 0.055)
+
+
+# 8-bit code -> accumulation units per channel (alpha linear), and the inverse on a fine
+# grid of accumulation values: RETURN looks the byte up by the clamped value in buffer units
+_IDENTITY = np.arange(256) / 255.0
+DECODE = np.stack([_srgb_decode_table()] * 3 + [_IDENTITY]).astype(np.float64)   # (4, 256)
+ENCODE = np.floor(_srgb_encode(np.arange(SNORM_MAX + 1) / SNORM_MAX) * 255.0
+                  + 0.5).astype(np.uint8)                                       # (32768,)
+LINEAR = np.stack([_IDENTITY] * 4).astype(np.float64)
+_NO_ENCODE = np.zeros(1, np.uint8)
+
+
+def allocate(height, width):
+    """A cleared accumulation buffer of (height, width, 4) int16."""
+    return np.zeros((height, width, 4), np.int16)
+
+
+@njit(inline="always", **_JIT)
+def _saturate(v):
+    """A real number of buffer units rounded to nearest and clamped to [-32767, 32767]."""
+    if not (v == v):              # NaN (from a NaN value argument) accumulates nothing
+        return 0
+    if v >= SNORM_MAX:
+        return SNORM_MAX
+    if v <= -SNORM_MAX:
+        return -SNORM_MAX
+    return np.int64(np.floor(v + 0.5))
+
+
+@njit(**_JIT)
+def _accumulate(acc, color, x0, y0, x1, y1, scale, load, decode):
+    """a = (load ? 0 : a) + scale * decode[c][colour byte], scale = value * 32767."""
+    for y in range(y0, y1):
+        for x in range(x0, x1):
+            for c in range(4):
+                v = scale * decode[c, color[y, x, c]]
+                if not load:
+                    v += acc[y, x, c]
+                acc[y, x, c] = _saturate(v)
+
+
+@njit(**_JIT)
+def _scale_bias(acc, x0, y0, x1, y1, mult, add):
+    for y in range(y0, y1):
+        for x in range(x0, x1):
+            for c in range(4):
+                acc[y, x, c] = _saturate(acc[y, x, c] * mult + add)
+
+
+@njit(**_JIT)
+def _return(acc, colors, bufs, x0, y0, x1, y1, value, writemask, has_alpha, encode):
+    """Colour bytes from value * a clamped to [0, 1]: alpha (and, without encode, every
+    channel) rounded to 8 bits, red, green, blue through the encode table otherwise."""
+    srgb = encode.shape[0] > 1
+    for y in range(y0, y1):
+        for x in range(x0, x1):
+            for c in range(4):
+                if not writemask[c]:
+                    continue
+                if c == 3 and not has_alpha:
+                    v = 255
+                else:
+                    f = acc[y, x, c] * value          # in buffer units, 32767 = 1.0
+                    if not (f > 0.0):
+                        f = 0.0
+                    elif f > SNORM_MAX:
+                        f = SNORM_MAX
+                    if srgb and c < 3:
+                        v = encode[np.int64(f + 0.5)]
+                    else:
+                        v = np.int64(f * (255.0 / SNORM_MAX) + 0.5)
+                for k in range(bufs.shape[0]):
+                    colors[bufs[k], y, x, c] = v
+
+
+def clear(fb, rect, value):
+    """glClear(GL_ACCUM_BUFFER_BIT) inside rect = (x0, y0, x1, y1) to the RGBA value."""
+    x0, y0, x1, y1 = rect
+    stored = [int(np.floor(min(1.0, max(-1.0, float(c))) * SNORM_MAX + 0.5)) for c in value]
+    fb.accum[y0:y1, x0:x1] = np.array(stored, np.int16)
+
 
 def accum(ctx, op, value):
+    """glAccum(op, value) on the current framebuffer (op already validated)."""
     from softgl.engine.pipeline import scissor_rect
     fb = ctx.framebuffer
     st = ctx.state
     x0, y0, x1, y1 = scissor_rect(ctx)
     if x1 <= x0 or y1 <= y0:
         return
-    acc = fb.accum[y0:y1, x0:x1]
+    value = float(value)
     if op in (C.GL_ACCUM, C.GL_LOAD):
         bufs = fb.buffers_of(st.read_buffer) or []
         if not bufs:
             return
-        src = fb.colors[bufs[0], y0:y1, x0:x1].astype(np.float32) * np.float32(value / 255.0)
-        if not fb.has_alpha:
-            src[..., 3] = value
-        if op == C.GL_ACCUM:
-            acc += src
-        else:
-            acc[...] = src
+        _accumulate(fb.accum, fb.colors[bufs[0]], x0, y0, x1, y1, value * SNORM_MAX,
+                    op == C.GL_LOAD, DECODE if LINEAR_LIGHT else LINEAR)
     elif op == C.GL_MULT:
-        acc *= np.float32(value)
+        _scale_bias(fb.accum, x0, y0, x1, y1, value, 0.0)
     elif op == C.GL_ADD:
-        acc += np.float32(value)
+        _scale_bias(fb.accum, x0, y0, x1, y1, 1.0, value * SNORM_MAX)
     elif op == C.GL_RETURN:
-        out = np.clip(acc * np.float32(value), 0.0, 1.0)
-        out = np.floor(out * 255.0 + 0.5).astype(np.uint8)
-        wm = st.color_writemask
-        for b in fb.buffers_of(st.draw_buffer) or []:
-            dst = fb.colors[b, y0:y1, x0:x1]
-            for c in range(4):
-                if wm[c]:
-                    dst[..., c] = out[..., c] if (c < 3 or fb.has_alpha) else 255
+        bufs = fb.buffers_of(st.draw_buffer) or []
+        if not bufs:
+            return
+        _return(fb.accum, fb.colors, np.array(bufs, np.int64), x0, y0, x1, y1, value,
+                np.array(st.color_writemask, np.bool_), fb.has_alpha,
+                ENCODE if LINEAR_LIGHT else _NO_ENCODE)
+
+
+def values(fb):
+    """The accumulation buffer as float32 RGBA in [-1, 1], (H, W, 4), row 0 at the bottom."""
+    return fb.accum[:fb.height, :fb.width].astype(np.float32) / np.float32(SNORM_MAX)

@@ -9,11 +9,12 @@ uint32, as Mesa's Z24S8 buffers hold it; stencil is 8 bits.
 import numpy as np
 
 from softgl.GL import constants as C
+from softgl.engine import accumulation
 
 DEPTH_BITS = 24
 DEPTH_MAX = (1 << DEPTH_BITS) - 1
 STENCIL_BITS = 8
-ACCUM_BITS = 32        # float32 per channel (the spec asks for at least 16 bits)
+ACCUM_BITS = 16        # signed normalized 16 bits per channel, as Mesa's (engine/accumulation.py)
 
 # Slots of the physical colour buffers.
 FRONT_LEFT, BACK_LEFT, FRONT_RIGHT, BACK_RIGHT = 0, 1, 2, 3
@@ -67,7 +68,7 @@ class Framebuffer:
         self.colors32 = self.colors.view(np.uint32).reshape(len(self.slot_index), h, w)
         self.depth = np.full((h, w), DEPTH_MAX if self.has_depth else 0, np.uint32)
         self.stencil = np.zeros((h, w), np.uint8)
-        self.accum = np.zeros((h, w, 4), np.float32) if self.has_accum else np.zeros((1, 1, 4), np.float32)
+        self.accum = accumulation.allocate(h, w) if self.has_accum else accumulation.allocate(1, 1)
 
     # -------------------------------------------------------------- buffer names
     def buffers_of(self, name):
