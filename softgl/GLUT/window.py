@@ -105,7 +105,7 @@ class Window:
         double = bool(mode & G.GLUT_DOUBLE)
         self.context = _cx.Context(
             width, height, double=double, stereo=bool(mode & G.GLUT_STEREO),
-            alpha=True, depth=bool(mode & G.GLUT_DEPTH),
+            alpha=bool(mode & G.GLUT_ALPHA), depth=bool(mode & G.GLUT_DEPTH),
             stencil=bool(mode & G.GLUT_STENCIL), accum=bool(mode & G.GLUT_ACCUM))
         self.context.window = self
         self.callbacks = {}
@@ -461,9 +461,10 @@ def glutGet(state):
         return 1
     if s == G.GLUT_WINDOW_BUFFER_SIZE:
         return 32
-    if s in (G.GLUT_WINDOW_RED_SIZE, G.GLUT_WINDOW_GREEN_SIZE, G.GLUT_WINDOW_BLUE_SIZE,
-             G.GLUT_WINDOW_ALPHA_SIZE):
+    if s in (G.GLUT_WINDOW_RED_SIZE, G.GLUT_WINDOW_GREEN_SIZE, G.GLUT_WINDOW_BLUE_SIZE):
         return 8
+    if s == G.GLUT_WINDOW_ALPHA_SIZE:         # an alpha buffer only with GLUT_ALPHA
+        return 8 if fb.has_alpha else 0
     if s == G.GLUT_WINDOW_DEPTH_SIZE:
         return 24 if fb.has_depth else 0
     if s == G.GLUT_WINDOW_STENCIL_SIZE:
