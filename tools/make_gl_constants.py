@@ -16,6 +16,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFINE = re.compile(r"^#define\s+(GL_\w+)\s+(0x[0-9A-Fa-f]+|\d+)(?:u|ull|ULL)?\b")
+FUNCTION = re.compile(r"^GLAPI\s.*?\b(gl[A-Z]\w*)\s*\(")
 BLOCK = re.compile(r"^#ifndef\s+(GL_\w+)\s*$")
 
 
@@ -30,6 +31,10 @@ def parse(path):
         if line.startswith("#endif") and "GL_" in line:
             block = "GL_VERSION_1_1" if Path(path).name == "gl.h" else None
             continue
+        f = FUNCTION.match(line)
+        if f:
+            yield block, f.group(1), None
+            continue
         m = DEFINE.match(line)
         if not m:
             continue
@@ -43,15 +48,24 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--include", default="/usr/include/GL")
     args = ap.parse_args()
-    core, ext = {}, {}
+    core, ext, core_functions = {}, {}, []
     for header in ("gl.h", "glext.h"):
         for block, name, value in parse(Path(args.include) / header):
             if block is None:
                 continue
-            if block.startswith("GL_VERSION_"):
+            if value is None:                       # a function prototype
+                if block.startswith("GL_VERSION_"):
+                    if name not in core_functions:
+                        core_functions.append(name)
+                else:
+                    entry = ext.setdefault(block[3:], {"constants": {}, "functions": []})
+                    if name not in entry["functions"]:
+                        entry["functions"].append(name)
+            elif block.startswith("GL_VERSION_"):
                 core.setdefault(name, value)
             else:
-                ext.setdefault(block[3:], {}).setdefault(name, value)
+                entry = ext.setdefault(block[3:], {"constants": {}, "functions": []})
+                entry["constants"].setdefault(name, value)
     out = ROOT / "softgl" / "GL" / "constants.py"
     lines = ['"""GL_* tokens of OpenGL 1.0-4.6 with the Khronos values.',
              "",
@@ -63,7 +77,9 @@ def main():
     lines.append("")
     out.write_text("\n".join(lines))
     data = ROOT / "softgl" / "GL" / "extensions_data.json"
-    data.write_text(json.dumps({k: ext[k] for k in sorted(ext)}, indent=0, sort_keys=True))
+    table = {k: ext[k] for k in sorted(ext)}
+    table["_core_functions"] = sorted(core_functions)
+    data.write_text(json.dumps(table, indent=0, sort_keys=True))
     print("%d core tokens, %d extensions" % (len(core), len(ext)))
 
 
