@@ -43,7 +43,9 @@ class _Builder:
     def __init__(self):
         self.prim_i = []
         self.prim_f = []
-        self.bounds = []          # per primitive world AABB or None
+        self.n_prims = 0          # rows so far (a bulk mesh entry holds many rows)
+        self.bounds = []          # per prim_i entry: world AABB (arrays for bulk meshes) or None
+        self.single_bounds = {}   # primitive row -> AABB, for single primitives
         self.textures = {}
         self.tex_list = []
         self.interiors = []
@@ -169,7 +171,7 @@ class _Builder:
                                       np.array([M.transform_normal(m, q) for q in p["n"]]),
                                       tex, interior_id, no_shadow, inverted, csg_leaf):
                 return -1
-            return len(self.prim_i) - 1
+            return self.n_prims - 1
         if xform:
             inv = np.linalg.inv(m)
             f[XF:XF + 12] = inv[:3, :4].ravel()
@@ -183,7 +185,9 @@ class _Builder:
         self.prim_i.append((kind, tid, flags, interior_id, csg_leaf))
         self.prim_f.append(f)
         self.bounds.append(bounds)
-        return len(self.prim_i) - 1
+        self.single_bounds[self.n_prims] = bounds
+        self.n_prims += 1
+        return self.n_prims - 1
 
     def _add_triangle(self, v, n, tex, interior_id, no_shadow, inverted, csg_leaf):
         e1 = v[1] - v[0]
@@ -211,6 +215,8 @@ class _Builder:
         self.prim_i.append((kind, tid, flags, interior_id, csg_leaf))
         self.prim_f.append(f)
         self.bounds.append((v.min(axis=0), v.max(axis=0)))
+        self.single_bounds[self.n_prims] = self.bounds[-1]
+        self.n_prims += 1
         return True
 
     def add_mesh_bulk(self, mesh, tex, interior_id, no_shadow):
@@ -248,7 +254,8 @@ class _Builder:
         for i, tid in local.items():
             if self.tex_list[tid].pigment.maybe_transparent():
                 flags[texidx == i] |= MAYBE_TRANSPARENT
-        start = len(self.prim_i)
+        start = self.n_prims
+        self.n_prims += n
         pi = np.zeros((n, 5), np.int64)
         pi[:, 0] = kind
         pi[:, 1] = tids
@@ -277,7 +284,7 @@ class _Builder:
         if isinstance(obj, M.Primitive):
             k = self.add_primitive(obj, tex, iid, no_shadow, obj.inverse, -1, obj.open)
             if k >= 0:
-                self.objects.append((k, self.bounds[k]))
+                self.objects.append((k, self.single_bounds[k]))
         elif isinstance(obj, M.Mesh):
             if obj.inverse:
                 raise ValueError("inverse of a mesh is not supported")
@@ -307,7 +314,7 @@ class _Builder:
                 # dropped (degenerate) primitive: an empty set
                 self.csg_nodes[idx][C_TYPE] = CSG_UNION
                 return idx, (np.full(3, np.inf), np.full(3, -np.inf))
-            return idx, self.bounds[k]
+            return idx, self.single_bounds[k]
         kind, children = node
         first = len(self.csg_nodes)
         kid_idx = []

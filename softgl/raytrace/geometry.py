@@ -299,12 +299,13 @@ def _torus_hits(pf, k, ox, oy, oz, dx, dy, dz):
     pz = oz + ta * uz
     span = tb - ta
     R2 = R * R
+    # (|P|^2 + R^2 - r^2)^2 = 4 R^2 (x^2 + z^2) along P = p + t u, |u| = 1
     od = px * ux + py * uy + pz * uz
-    k = px * px + py * py + pz * pz - r * r - R2
+    K = px * px + py * py + pz * pz + R2 - r * r
     c3 = 4.0 * od
-    c2 = 2.0 * k + 4.0 * od * od - 4.0 * R2 * (ux * ux + uz * uz)
-    c1 = 4.0 * od * k - 8.0 * R2 * (px * ux + pz * uz)
-    c0 = k * k - 4.0 * R2 * (px * px + pz * pz)
+    c2 = 2.0 * K + 4.0 * od * od - 4.0 * R2 * (ux * ux + uz * uz)
+    c1 = 4.0 * od * K - 8.0 * R2 * (px * ux + pz * uz)
+    c0 = K * K - 4.0 * R2 * (px * px + pz * pz)
     nd, d0, d1, d2 = _solve_cubic_real(0.75 * c3, 0.5 * c2, 0.25 * c1)
     # sorted breakpoints inside (0, span)
     b0 = 0.0
