@@ -135,6 +135,7 @@ class TextureObject:
         # images[face][level] -> TextureImage or None; face 0 for non-cube targets
         self.images = [dict() for _ in range(6 if target == C.GL_TEXTURE_CUBE_MAP else 1)]
         self.version = 0        # bumped on every change, for the texture stage's caches
+        self.image_version = 0  # bumped when texel data change (packed copies are rebuilt)
 
 
 class BufferObject:
