@@ -83,7 +83,7 @@ def glClear(mask):
             fb.stencil[y0:y1, x0:x1] = value
         elif wm:
             region = fb.stencil[y0:y1, x0:x1]
-            region[...] = (region & ~wm & 0xFF) | (value & wm)
+            region[...] = (region & (~wm & 0xFF)) | (value & wm)
     if mask & C.GL_ACCUM_BUFFER_BIT and fb.has_accum:
         accumulation.clear(fb, (x0, y0, x1, y1), st.accum_clear_value)
 

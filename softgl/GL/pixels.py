@@ -335,7 +335,7 @@ def glDrawPixels(width, height, format, type, pixels):
             vals = elems.astype(np.int64)[np.ix_(src_rows, src_cols)] & 0xFF
             wm = st.stencil_writemask & 0xFF
             region = fb.stencil[np.ix_(rows, cols)]
-            fb.stencil[np.ix_(rows, cols)] = (region & ~wm & 0xFF) | (vals & wm)
+            fb.stencil[np.ix_(rows, cols)] = (region & (~wm & 0xFF)) | (vals & wm)
         return
     if fmt == C.GL_DEPTH_COMPONENT:
         elems = PX.unpack_elements(st.unpack, width, height, 1, fmt, typ, pixels)[0]
