@@ -101,7 +101,9 @@ class Parser:
                 continue
             if kind == EOF and len(self.frames) > 1:
                 if len(self.cond_stack) > frame.cond_depth:
-                    raise self.error("missing #end at end of included file", tok)
+                    entry = self.cond_stack[-1]
+                    raise self.error("missing #end (included file ends inside this #if or #while)",
+                                     entry[4] if entry[0] == "while" else entry[2])
                 self.frames.pop()
                 continue
             return tok
@@ -166,7 +168,7 @@ class Parser:
             self._declare(tok)
         elif name == "if":
             cond = self._paren_condition()
-            self.cond_stack.append(("if", frame))
+            self.cond_stack.append(("if", frame, tok))
             if not cond:
                 if self._skip_block(tok, stop_at_else=True) == "else":
                     pass  # the #else branch is read normally; its #end pops the entry
@@ -177,7 +179,7 @@ class Parser:
             ident = self.expect_ident()[1]
             self.expect_sym(")")
             cond = (ident in self.symbols) == (name == "ifdef")
-            self.cond_stack.append(("if", frame))
+            self.cond_stack.append(("if", frame, tok))
             if not cond:
                 if self._skip_block(tok, stop_at_else=True) != "else":
                     self.cond_stack.pop()
@@ -646,8 +648,8 @@ class Parser:
                 raise self.error(_unsupported("scene item", w), tok)
         if self.cond_stack:
             entry = self.cond_stack[-1]
-            raise self.error("missing #end (file ends inside #if or #while)",
-                             entry[4] if entry[0] == "while" else None)
+            raise self.error("missing #end (file ends inside this #if or #while)",
+                             entry[4] if entry[0] == "while" else entry[2])
         return self.scene
 
     def _add_top(self, obj):
@@ -1646,6 +1648,17 @@ def _unsupported(context, word):
     return f"'{word}' is not supported in {context} (outside softgl's POV-Ray subset)"
 
 
+def _run(parser):
+    # nesting is bounded by MAX_NESTING; each level takes about ten Python frames
+    import sys
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, 20 * MAX_NESTING + 2000))
+    try:
+        return parser.parse_scene()
+    finally:
+        sys.setrecursionlimit(old)
+
+
 def parse_file(path: str, library_paths=(), clock=0.0) -> M.SceneDescription:
     """Parse a scene file; raises SceneError (file:line:column: message)."""
     try:
@@ -1654,9 +1667,9 @@ def parse_file(path: str, library_paths=(), clock=0.0) -> M.SceneDescription:
     except OSError as e:
         raise SceneError(f"cannot read scene: {e.strerror}", path, 0, 0)
     source = Source(text, path)
-    return Parser(source, os.path.dirname(os.path.abspath(path)), library_paths, clock).parse_scene()
+    return _run(Parser(source, os.path.dirname(os.path.abspath(path)), library_paths, clock))
 
 
 def parse_string(text: str, filename="<string>", scene_dir=".", library_paths=(), clock=0.0):
     """Parse scene text given as a string (includes resolve against ``scene_dir``)."""
-    return Parser(Source(text, filename), scene_dir, library_paths, clock).parse_scene()
+    return _run(Parser(Source(text, filename), scene_dir, library_paths, clock))

@@ -707,6 +707,28 @@ def band_ior(ior, dispersion, band, nbands):
 
 # ---------------------------------------------------------------------- the tracer
 
+@jit_inline
+def refract_dir(dx, dy, dz, nx, ny, nz, eta):
+    """Snell's law by Heckbert's method: unit direction D through a surface with unit
+    normal N (either side) where eta = n1 / n2.  Returns (ok, rx, ry, rz); ok is False
+    on total internal reflection."""
+    n = dx * nx + dy * ny + dz * nz
+    if n <= 0.0:
+        qx, qy, qz = nx, ny, nz
+        n = -n
+    else:
+        qx, qy, qz = -nx, -ny, -nz
+    tt = 1.0 + eta * eta * (n * n - 1.0)
+    if tt < 0.0:
+        return False, dx, dy, dz
+    k = eta * n - math.sqrt(tt)
+    rx = eta * dx + k * qx
+    ry = eta * dy + k * qy
+    rz = eta * dz + k * qz
+    ln = math.sqrt(rx * rx + ry * ry + rz * rz)
+    return True, rx / ln, ry / ln, rz / ln
+
+
 @jit
 def _reflect_dir(dx, dy, dz, nx, ny, nz, rnx, rny, rnz):
     """POV-Ray's reflection with the fix for perturbed normals (raw normal rn)."""
@@ -943,36 +965,24 @@ def trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, t
                            lev, 1, band)
                 _copy_interiors(si, iw, start, sp, nint, it, mode, pos_in)
             else:
-                n = dx * lnx + dy * lny + dz * lnz
-                if n <= 0.0:
-                    qx, qy, qz = lnx, lny, lnz
-                    n = -n
-                else:
-                    qx, qy, qz = -lnx, -lny, -lnz
                 if abs(disp - 1.0) < EPSILON or band >= 0:
                     bior = ior
                     if band >= 0 and abs(disp - 1.0) >= EPSILON:
                         bior = band_ior(ior, disp, band, nsamp)
-                    tt = 1.0 + bior * bior * (n * n - 1.0)
-                    if tt < 0.0:
+                    ok, rx, ry, rz = refract_dir(dx, dy, dz, lnx, lny, lnz, bior)
+                    start = sp
+                    if not ok:
                         # total internal reflection: the transmitted share is reflected,
-                        # unfiltered, along the unperturbed reflection
+                        # unfiltered
                         stats[ST_TIR] += 1
                         tir = True
                         rx, ry, rz = _reflect_dir(dx, dy, dz, lnx, lny, lnz, nx, ny, nz)
-                        start = sp
                         sp = _push(fw, si, sp, px, py, pz, rx, ry, rz, wr * atr, wg * atg,
                                    wb * atb, new_w, lev, 0, band)
                         _copy_interiors(si, iw, start, sp, nint, it, 0, pos_in)
                     else:
                         stats[ST_REFRACT] += 1
-                        k = bior * n - math.sqrt(tt)
-                        rx = bior * dx + k * qx
-                        ry = bior * dy + k * qy
-                        rz = bior * dz + k * qz
-                        ln = math.sqrt(rx * rx + ry * ry + rz * rz)
-                        start = sp
-                        sp = _push(fw, si, sp, px, py, pz, rx / ln, ry / ln, rz / ln,
+                        sp = _push(fw, si, sp, px, py, pz, rx, ry, rz,
                                    twr, twg, twb, new_w, lev, 0, band)
                         _copy_interiors(si, iw, start, sp, nint, it, mode, pos_in)
                 else:
@@ -980,9 +990,9 @@ def trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, t
                     for b in range(nsamp):
                         hr, hg, hb = band_hue(b, nsamp)
                         bior = band_ior(ior, disp, b, nsamp)
-                        tt = 1.0 + bior * bior * (n * n - 1.0)
+                        ok, rx, ry, rz = refract_dir(dx, dy, dz, lnx, lny, lnz, bior)
                         start = sp
-                        if tt < 0.0:
+                        if not ok:
                             stats[ST_TIR] += 1
                             rx, ry, rz = _reflect_dir(dx, dy, dz, lnx, lny, lnz, nx, ny, nz)
                             sp = _push(fw, si, sp, px, py, pz, rx, ry, rz, twr * hr / nsamp,
@@ -990,12 +1000,7 @@ def trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, t
                             _copy_interiors(si, iw, start, sp, nint, it, 0, pos_in)
                         else:
                             stats[ST_REFRACT] += 1
-                            k = bior * n - math.sqrt(tt)
-                            rx = bior * dx + k * qx
-                            ry = bior * dy + k * qy
-                            rz = bior * dz + k * qz
-                            ln = math.sqrt(rx * rx + ry * ry + rz * rz)
-                            sp = _push(fw, si, sp, px, py, pz, rx / ln, ry / ln, rz / ln,
+                            sp = _push(fw, si, sp, px, py, pz, rx, ry, rz,
                                        twr * hr / nsamp, twg * hg / nsamp, twb * hb / nsamp,
                                        new_w, lev, 0, b)
                             _copy_interiors(si, iw, start, sp, nint, it, mode, pos_in)
