@@ -115,7 +115,9 @@ STATE_QUERIES = [
     ("glGetIntegerv", ["GL_TEXTURE_BINDING_2D"], 1), ("glGetIntegerv", ["GL_TEXTURE_BINDING_1D"], 1),
     ("glGetIntegerv", ["GL_ARRAY_BUFFER_BINDING"], 1),
     ("glGetIntegerv", ["GL_ELEMENT_ARRAY_BUFFER_BINDING"], 1),
-    ("glGetIntegerv", ["GL_UNPACK_ALIGNMENT"], 1), ("glGetIntegerv", ["GL_PACK_ALIGNMENT"], 1),
+    # (no GL_PACK_* queries: PyOpenGL resets the pack state inside every call that takes
+    # or returns an image, an artefact of the wrapper rather than of GL)
+    ("glGetIntegerv", ["GL_UNPACK_ALIGNMENT"], 1),
     ("glGetIntegerv", ["GL_RENDER_MODE"], 1), ("glGetIntegerv", ["GL_DRAW_BUFFER"], 1),
     ("glGetIntegerv", ["GL_READ_BUFFER"], 1), ("glGetIntegerv", ["GL_COLOR_MATERIAL_PARAMETER"], 1),
     ("glGetFloatv", ["GL_LINE_WIDTH"], 1), ("glGetFloatv", ["GL_POINT_SIZE"], 1),
@@ -701,16 +703,16 @@ def frag_pixels(b, fault):
     if fault in faults:
         name, args = faults[fault]
         b.call(name, *args)
-    b.call("glPixelStorei", b.pick(["GL_UNPACK_ALIGNMENT", "GL_PACK_ALIGNMENT"]), b.pick([1, 2, 4, 8]))
+    b.call("glPixelStorei", "GL_UNPACK_ALIGNMENT", b.pick([1, 2, 4, 8]))
     b.call(b.pick(["glRasterPos2f", "glWindowPos2f"]), b.uniform(0, 0.5), b.uniform(0, 0.5))
     b.call("glPixelZoom", b.uniform(0.5, 2), b.uniform(0.5, 2))
     b.call("glPixelTransferf", b.pick(["GL_RED_SCALE", "GL_GREEN_BIAS"]), b.uniform(0, 1))
+    # 16 bytes cover two rows under any unpack alignment up to 8
     b.call("glDrawPixels", 2, 2, b.pick(["GL_RGB", "GL_LUMINANCE"]), "GL_UNSIGNED_BYTE",
-           typed("uint8", list(range(12))))
+           typed("uint8", list(range(16))))
     b.call("glBitmap", 0, 0, 0, 0, b.uniform(-2, 2), 1.0, None)
     b.call("glCopyPixels", 0, 0, 4, 4, b.pick(["GL_COLOR", "GL_DEPTH", "GL_STENCIL"]))
     b.query("glGetIntegerv", ["GL_UNPACK_ALIGNMENT"], 1)
-    b.query("glGetIntegerv", ["GL_PACK_ALIGNMENT"], 1)
     b.call("glPixelTransferf", "GL_RED_SCALE", 1.0)
     b.call("glPixelTransferf", "GL_GREEN_BIAS", 0.0)
     b.call("glPixelZoom", 1.0, 1.0)

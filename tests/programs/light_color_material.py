@@ -29,7 +29,9 @@ def display():
         else:
             glColorMaterial(GL_FRONT, mode)
             glEnable(GL_COLOR_MATERIAL)
-        glColor3f(1.0, 0.3, 0.1)
+        # a new colour each time: Mesa 22 skips the material update when glColor repeats
+        # the current colour (the spec says the material tracks it at all times)
+        glColor3f(1.0, 0.3 + 0.05 * i, 0.1)
         glPushMatrix()
         glTranslatef(-4 + 2 * i, 0, -7)
         glutSolidSphere(0.9, 20, 14)

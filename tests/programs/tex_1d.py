@@ -22,10 +22,11 @@ def display():
         glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, filt)
         y0 = 70 - 32 * i
         glBegin(GL_QUADS)
-        glTexCoord1f(0); glVertex2f(4, y0)
-        glTexCoord1f(2); glVertex2f(156, y0)
-        glTexCoord1f(2); glVertex2f(156, y0 + 24)
-        glTexCoord1f(0); glVertex2f(4, y0 + 24)
+        # 4.75 pixels per texel from an eighth-pixel offset: no pixel centre on a texel edge
+        glTexCoord1f(0); glVertex2f(4.125, y0)
+        glTexCoord1f(2); glVertex2f(156.125, y0)
+        glTexCoord1f(2); glVertex2f(156.125, y0 + 24)
+        glTexCoord1f(0); glVertex2f(4.125, y0 + 24)
         glEnd()
     glLineWidth(4)
     glBegin(GL_LINES)

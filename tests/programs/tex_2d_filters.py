@@ -30,10 +30,11 @@ def display():
     glClear(GL_COLOR_BUFFER_BIT)
     glEnable(GL_TEXTURE_2D)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
-    for x0, filt in ((2, GL_NEAREST), (68, GL_LINEAR)):
+    for x0, filt in ((2.25, GL_NEAREST), (68.25, GL_LINEAR)):
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filt)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filt)
-        textured_quad(x0, 2, 60)
+        # 7.5 pixels per texel from a quarter-pixel offset: no pixel centre on a texel edge
+        textured_quad(x0, 2.25, 60)
     for y0, filt in ((4, GL_NEAREST), (36, GL_LINEAR)):
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filt)
         textured_quad(140, y0, 5.3)            # 8 texels onto about 5 pixels

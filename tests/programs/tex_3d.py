@@ -16,10 +16,11 @@ for r, colour in enumerate(slice_colours):
 
 def quad(x0, r0, r1):
     glBegin(GL_QUADS)
-    glTexCoord3f(0, 0, r0); glVertex2f(x0, 4)
-    glTexCoord3f(1, 0, r1); glVertex2f(x0 + 28, 4)
-    glTexCoord3f(1, 1, r1); glVertex2f(x0 + 28, 32)
-    glTexCoord3f(0, 1, r0); glVertex2f(x0, 32)
+    # 3.5 pixels per texel from quarter-pixel offsets: no pixel centre on a texel edge
+    glTexCoord3f(0, 0, r0); glVertex2f(x0, 4.25)
+    glTexCoord3f(1, 0, r1); glVertex2f(x0 + 28, 4.25)
+    glTexCoord3f(1, 1, r1); glVertex2f(x0 + 28, 32.25)
+    glTexCoord3f(0, 1, r0); glVertex2f(x0, 32.25)
     glEnd()
 
 
@@ -31,7 +32,7 @@ def display():
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST)
     for i, r in enumerate((0.125, 0.375, 0.625, 0.875)):
-        quad(4 + 32 * i, r, r)
+        quad(4.25 + 32 * i, r, r)
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE)
     glBegin(GL_QUADS)

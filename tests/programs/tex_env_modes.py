@@ -35,7 +35,7 @@ def display():
         glBindTexture(GL_TEXTURE_2D, textures[key])
         for col, mode in enumerate(MODES):
             glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode)
-            x0, y0 = 2 + 40 * col, 42 - 40 * row
+            x0, y0 = 2.25 + 40 * col, 42.25 - 40 * row   # no pixel centre on a texel edge
             glBegin(GL_QUADS)
             glColor4f(1, 0.5, 0.2, 1.0); glTexCoord2f(0, 0); glVertex2f(x0, y0)
             glColor4f(0.2, 0.5, 1.0, 1.0); glTexCoord2f(1, 0); glVertex2f(x0 + 36, y0)

@@ -36,12 +36,12 @@ def display():
     glColor4f(1, 0.6, 0.2, 1)
     for i, name in enumerate(names):
         glBindTexture(GL_TEXTURE_2D, name)
-        x0 = 4 + 32 * i
+        x0 = 4.25 + 32 * i     # quarter-pixel offsets: no pixel centre on a texel edge
         glBegin(GL_QUADS)
-        glTexCoord2f(0, 0); glVertex2f(x0, 4)
-        glTexCoord2f(1, 0); glVertex2f(x0 + 28, 4)
-        glTexCoord2f(1, 1); glVertex2f(x0 + 28, 40)
-        glTexCoord2f(0, 1); glVertex2f(x0, 40)
+        glTexCoord2f(0, 0); glVertex2f(x0, 4.25)
+        glTexCoord2f(1, 0); glVertex2f(x0 + 28, 4.25)
+        glTexCoord2f(1, 1); glVertex2f(x0 + 28, 40.25)
+        glTexCoord2f(0, 1); glVertex2f(x0, 40.25)
         glEnd()
     glDisable(GL_BLEND)
     glDisable(GL_TEXTURE_2D)

@@ -17,6 +17,7 @@ def setup():
     ids = glGenTextures(2)
     textures.update(levels=ids[0], checker=ids[1])
     glBindTexture(GL_TEXTURE_2D, textures["levels"])
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)      # the 2 x 2 RGB level has 6-byte rows
     for level, colour in enumerate(LEVEL_COLOURS):
         size = 64 >> level
         block = np.empty((size, size, 3), np.uint8)

@@ -53,9 +53,10 @@ def display():
     glEnable(GL_TEXTURE_2D)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
     glBindTexture(GL_TEXTURE_2D, textures["a"])
-    textured_quad(4, 4, 56)
+    # 3.5 and 1.75 pixels per texel from eighth-pixel offsets: no pixel centre on a texel edge
+    textured_quad(4.125, 4.125, 56)
     glBindTexture(GL_TEXTURE_2D, textures["b"])
-    textured_quad(68, 4, 56)
+    textured_quad(68.125, 4.125, 56)
     glDisable(GL_TEXTURE_2D)
     glFlush()
 
