@@ -173,7 +173,8 @@ def set_raster_pos(ctx, x, y, z, w):
     win = CL.window_coordinates(out.clip, st.viewport, st.depth_range)[0]
     st.raster_valid = True
     st.raster_pos = [float(win[0]), float(win[1]), float(win[2]), float(out.clip[0, 3])]
-    st.raster_distance = float(np.linalg.norm(out.eye[0, :3]))
+    st.raster_distance = (float(st.current_fog_coord) if st.fog_coord_src == C.GL_FOG_COORD
+                          else float(np.linalg.norm(out.eye[0, :3])))
     st.raster_color = [float(c) for c in out.var[0, :4]]
     lay = out.layout
     if lay.secondary >= 0:
@@ -241,7 +242,9 @@ def _raster_varyings(ctx):
         if s >= 0:
             var[s:s + 4] = st.raster_texcoord[u]
     if layout.fog >= 0:
-        var[layout.fog] = st.raster_distance
+        # Mesa's pixel rectangles carry fog coordinate 0 (not the raster distance): with
+        # glFog their fragments get the fog factor f(0) (checked on llvmpipe)
+        var[layout.fog] = 0.0
     return layout, var
 
 

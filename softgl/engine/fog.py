@@ -6,7 +6,15 @@ turned into f per fragment, as Mesa's gallium drivers do:
     LINEAR  f = (end - c) / (end - start)
     EXP     f = exp(-density c)
     EXP2    f = exp(-(density c)^2)
-f is clamped to [0, 1]; C' = f C + (1 - f) C_fog for red, green and blue.
+f is clamped to [0, 1]; C' = f C + (1 - f) C_fog for red, green and blue (alpha keeps its
+value).  c is used as |c|, for glFogCoord values too, and with start == end LINEAR fog is
+f = c - end (Mesa's linear fog is one multiply-add, c (-1 / (end - start)) + end / (end -
+start), with the scale taken as 1 for an empty range).
+
+glHint(GL_FOG_HINT, ...) does not change this: Mesa's gallium drivers evaluate fog per
+fragment for GL_FASTEST, GL_NICEST and GL_DONT_CARE alike (checked on llvmpipe with a quad
+whose per-vertex and per-fragment exponential fog differ), so softgl does the same and
+images agree whatever the hint.
 """
 import math
 
@@ -21,7 +29,7 @@ _JIT = dict(cache=True, error_model="numpy", nogil=True)
 def fog_factor(mode, c, density, start, end):
     if mode == 0:
         if end == start:
-            f = 1.0 if c < start else 0.0
+            f = c - end
         else:
             f = (end - c) / (end - start)
     elif mode == 1:

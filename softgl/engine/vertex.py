@@ -126,8 +126,9 @@ def process(ctx, batch):
         s = layout.tex[u]
         var[:, s:s + 4] = texgen.texture_coordinates(ctx, u, batch, eye, mv)
     if fog:
-        if st.fog_coord_src == C.GL_FOG_COORD and batch.fog_coord is not None:
-            var[:, layout.fog] = _broadcast(np.asarray(batch.fog_coord, np.float32).reshape(-1, 1), n)[:, 0]
+        if st.fog_coord_src == C.GL_FOG_COORD:
+            fc = batch.fog_coord if batch.fog_coord is not None else [st.current_fog_coord]
+            var[:, layout.fog] = _broadcast(np.asarray(fc, np.float32).reshape(-1, 1), n)[:, 0]
         else:
             var[:, layout.fog] = np.abs(eye[:, 2])
     edge = batch.edge_flag
