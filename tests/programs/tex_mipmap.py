@@ -1,7 +1,7 @@
 # tex_mipmap: a receding floor with a mipmapped texture whose levels are uploaded by hand
-# in distinct colours (64 x 64 red ... 1 x 1), so the chosen level shows: NEAREST_MIPMAP_
-# NEAREST (left), LINEAR_MIPMAP_LINEAR (right); and gluBuild2DMipmaps of a checker on a
-# smaller floor (bottom).
+# in distinct flat colours (64 x 64 red ... 1 x 1), so the chosen level shows: NEAREST_MIPMAP_
+# NEAREST (left), LINEAR_MIPMAP_LINEAR (right); and gluBuild2DMipmaps of a checker,
+# trilinear, on a ceiling (top).
 from OpenGL.GL import *
 from OpenGL.GLU import *
 from OpenGL.GLUT import *
@@ -21,16 +21,14 @@ def setup():
     for level, colour in enumerate(LEVEL_COLOURS):
         size = 64 >> level
         block = np.empty((size, size, 3), np.uint8)
-        block[:] = colour
-        if size >= 4:                      # a darker grid line marks each level's texels
-            block[::4, :] = (np.array(colour) * 0.6).astype(np.uint8)
+        block[:] = colour                  # one flat colour per level: only the choice shows
         glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE, block)
     glBindTexture(GL_TEXTURE_2D, textures["checker"])
     y, x = np.mgrid[0:32, 0:32]
     checker = np.where(((x // 4 + y // 4) % 2)[:, :, None] == 0, 240, 20).astype(np.uint8)
     checker = np.repeat(checker, 3, axis=2)
     gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 32, 32, GL_RGB, GL_UNSIGNED_BYTE, checker)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
 
 
 def floor(x0, x1, z_far, repeat):
