@@ -61,7 +61,8 @@ M_DIFFUSE = 4
 M_SPECULAR = 8
 M_EMISSION = 12
 M_SHININESS = 16
-MATERIAL_SIZE = 17
+M_NO_SHINE = 17          # 1: the reference's specular factor [n.L > 0] (see zero_shininess)
+MATERIAL_SIZE = 18
 
 # ---- colour-material bits (which parameters the vertex colour replaces, per face)
 CM_AMBIENT = 1
@@ -76,7 +77,6 @@ SEPARATE_SPECULAR = 4
 NORMALIZE = 8
 RESCALE_NORMAL = 16
 PHONG_REFLECTION = 32    # specular (R.V)^s instead of Blinn's (n.h)^s
-SHININESS_ZERO = 64      # every face in use has shininess 0: specular factor [n.L > 0]
 
 _CM_BITS = {C.GL_AMBIENT: CM_AMBIENT, C.GL_DIFFUSE: CM_DIFFUSE, C.GL_SPECULAR: CM_SPECULAR,
             C.GL_EMISSION: CM_EMISSION, C.GL_AMBIENT_AND_DIFFUSE: CM_AMBIENT | CM_DIFFUSE}
@@ -160,7 +160,7 @@ def light_point(px, py, pz, nx, ny, nz, materials, row, face, cr, cg, cb, ca, cm
     sg = f0
     sb = f0
     separate = (mode & SEPARATE_SPECULAR) != 0
-    no_shine = (mode & SHININESS_ZERO) != 0
+    no_shine = materials[row, face, M_NO_SHINE] != f0
     local = (mode & LOCAL_VIEWER) != 0
     phong = (mode & PHONG_REFLECTION) != 0
     # unit vector to the eye, when it is needed
@@ -332,8 +332,11 @@ def pack_lights(state):
         row[L_DIFFUSE:L_DIFFUSE + 4] = lt.diffuse
         row[L_SPECULAR:L_SPECULAR + 4] = lt.specular
         pos = np.asarray(lt.position, np.float32)
-        row[L_POSITION:L_POSITION + 3] = pos[:3]
         positional = pos[3] != 0
+        if positional:
+            # a point light's homogeneous position is divided by its w (the vertex's is not)
+            pos[:3] *= np.float32(1.0) / pos[3]
+        row[L_POSITION:L_POSITION + 3] = pos[:3]
         row[L_POSITIONAL] = 1.0 if positional else 0.0
         direction = _unit(pos[:3])
         row[L_DIRECTION:L_DIRECTION + 3] = direction
@@ -350,9 +353,10 @@ def pack_lights(state):
     return np.array(rows, np.float32).reshape(-1, LIGHT_SIZE)
 
 
-def pack_material(m):
+def pack_material(m, no_shine=False):
     """One face's Material as MATERIAL_SIZE float32 values."""
     row = np.empty(MATERIAL_SIZE, np.float32)
+    row[M_NO_SHINE] = 1.0 if no_shine else 0.0
     row[M_AMBIENT:M_AMBIENT + 4] = m.ambient
     row[M_DIFFUSE:M_DIFFUSE + 4] = m.diffuse
     row[M_SPECULAR:M_SPECULAR + 4] = m.specular
@@ -370,18 +374,28 @@ def color_material_bits(state):
     return (bits if 0 in faces else 0), (bits if 1 in faces else 0)
 
 
+def zero_shininess(state):
+    """Whether the reference lights with the specular factor [n.L > 0] (its special case
+    for a shininess of 0 on every face in use) rather than max(n.h, 0)^s, which differs
+    where n.h <= 0 < n.L (0^0 is 0 there)."""
+    return (state.materials[0].shininess == 0.0
+            and (not state.light_model_two_side or state.materials[1].shininess == 0.0))
+
+
 def material_table(state, changes, n):
-    """Materials of a batch: ((M, 2, MATERIAL_SIZE) rows, (n|1) int32 row per vertex,
-    whether shininess changes inside the batch).
+    """Materials of a batch: ((M, 2, MATERIAL_SIZE) rows, (n|1) int32 row per vertex).
 
     changes: glMaterial calls between glBegin and glEnd, (vertex index, face, pname,
-    values), each in effect from its vertex on; the state holds the material before."""
-    first = np.stack([pack_material(state.materials[0]), pack_material(state.materials[1])])
+    values), each in effect from its vertex on; the state holds the material before.
+    From the first shininess change on the shininess varies per vertex and the
+    reference's [n.L > 0] special case no longer applies (its draw is split there)."""
+    no_shine = zero_shininess(state)
+    first = np.stack([pack_material(state.materials[0], no_shine),
+                      pack_material(state.materials[1], no_shine)])
     if not changes:
-        return first[None], np.zeros(1, np.int32), False
+        return first[None], np.zeros(1, np.int32)
     rows = [first]
     starts = [0]
-    shininess_varies = False
     for vi, face, pname, vals in changes:
         if pname == C.GL_COLOR_INDEXES:
             continue
@@ -393,12 +407,12 @@ def material_table(state, changes, n):
         for f in _FACE_INDICES[face]:
             if pname == C.GL_SHININESS:
                 cur[f, M_SHININESS] = vals[0]
-                shininess_varies = True
+                cur[:, M_NO_SHINE] = 0.0
             else:
                 for off in _MATERIAL_OFFSETS[pname]:
                     cur[f, off:off + 4] = vals[:4]
     index = (np.searchsorted(np.asarray(starts), np.arange(n), side="right") - 1).astype(np.int32)
-    return np.stack(rows), index, shininess_varies
+    return np.stack(rows), index
 
 
 def apply_material(state, face, pname, values):
@@ -458,7 +472,7 @@ def normal_matrix(modelview):
     return np.ascontiguousarray(inv[:3, :3].T, np.float32), np.float32(scale)
 
 
-def mode_bits(state, shininess_varies=False, cm=(0, 0)):
+def mode_bits(state):
     """The mode bits of the current lighting state (see the constants above)."""
     en = state.enabled
     mode = 0
@@ -473,11 +487,6 @@ def mode_bits(state, shininess_varies=False, cm=(0, 0)):
         mode |= NORMALIZE
     elif en[C.GL_RESCALE_NORMAL]:
         mode |= RESCALE_NORMAL
-    # the reference uses the [n.L > 0] specular factor when no face in use can shine
-    shiny = (state.materials[0].shininess != 0.0 or shininess_varies
-             or (two and state.materials[1].shininess != 0.0))
-    if not shiny:
-        mode |= SHININESS_ZERO
     return mode
 
 
@@ -501,9 +510,9 @@ def shade_vertices(ctx, batch, eye, modelview):
     st = ctx.state
     n = batch.count
     lights, ambient = _cached_lights(ctx)
-    materials, mat_index, shininess_varies = material_table(st, batch.material_changes, n)
+    materials, mat_index = material_table(st, batch.material_changes, n)
     cm_front, cm_back = color_material_bits(st)
-    mode = mode_bits(st, shininess_varies)
+    mode = mode_bits(st)
     nmat, scale = normal_matrix(modelview)
     normal = np.ascontiguousarray(batch.normal, np.float32).reshape(-1, 3)
     color = np.ascontiguousarray(batch.color, np.float32).reshape(-1, 4)

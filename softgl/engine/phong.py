@@ -14,7 +14,7 @@ flat).  It evaluates exactly the per-vertex equation (engine/lighting.light_poin
 lights, materials, colour material (the interpolated vertex colour stands in for the
 tracked parameters), two-sided lighting, local viewer and separate specular colour.  A
 batch with glMaterial calls between glBegin and glEnd, whose material varies from vertex
-to vertex, is lit per vertex.
+to vertex, is lit per vertex, and so is everything in feedback and selection mode.
 
 Varyings (VaryingLayout.phong, PHONG_SLOTS slots): eye x, y, z, normal x, y, z and a
 face flag, 0 in the front values and 1 in the back values (two-sided lighting), so that
@@ -62,7 +62,7 @@ def active(ctx, batch):
     """Whether a lit batch is shaded per fragment."""
     st = ctx.state
     return (st.enabled[S.SOFTGL_PHONG_SHADING] and st.shade_model == C.GL_SMOOTH
-            and not batch.material_changes)
+            and not batch.material_changes and st.render_mode == C.GL_RENDER)
 
 
 def vertex_varyings(ctx, batch, eye, modelview, var, layout):
@@ -94,8 +94,11 @@ def pack(ctx, layout, fsi, fsf):
     lights = LT.pack_lights(st)
     base = F.LIGHTING_BASE
     fsf[base + B_AMBIENT:base + B_AMBIENT + 4] = st.light_model_ambient
-    fsf[base + B_MATERIALS:base + B_MATERIALS + LT.MATERIAL_SIZE] = LT.pack_material(st.materials[0])
-    fsf[base + B_MATERIALS + LT.MATERIAL_SIZE:base + B_LIGHTS] = LT.pack_material(st.materials[1])
+    no_shine = LT.zero_shininess(st)
+    fsf[base + B_MATERIALS:base + B_MATERIALS + LT.MATERIAL_SIZE] = LT.pack_material(
+        st.materials[0], no_shine)
+    fsf[base + B_MATERIALS + LT.MATERIAL_SIZE:base + B_LIGHTS] = LT.pack_material(
+        st.materials[1], no_shine)
     fsf[base + B_LIGHTS:base + B_LIGHTS + lights.size] = lights.reshape(-1)
     cm_front, cm_back = LT.color_material_bits(st)
     mode = LT.mode_bits(st)

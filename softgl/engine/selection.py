@@ -113,13 +113,21 @@ def draw(ctx, mode, batch, indices=None):
         return
     loops, starts = _polygon_loops(prim)
     loops = idx[loops]
+    two = vout.two_sided
     out, ostarts, src, nclip, _, nvar, nback = CL.clip_loops(
-        vout.clip, vout.eye, var, vout.back if vout.two_sided else _NO_BACK, False,
+        vout.clip, vout.eye, var, vout.back if two else _NO_BACK, two,
         loops, starts, d, codes)
     if len(src) == 0:
         return
     allc = np.concatenate([vout.clip, nclip])
     allv = np.concatenate([var, nvar])
+    if two:
+        # back-facing polygons report their back colours (two-sided lighting)
+        nb = vout.back.shape[1]
+        var_back = var.copy()
+        var_back[:, :nb] = vout.back
+        allv_back = allv.copy()
+        allv_back[:, :nb] = np.concatenate([vout.back, nback[:, :nb]])
     win = _window(ctx, allc)
     front, visible = _facing(ctx, win, out, ostarts)
     flat = st.shade_model == C.GL_FLAT
@@ -133,7 +141,10 @@ def draw(ctx, mode, batch, indices=None):
             continue
         mode_q = st.polygon_mode[0 if front[q] else 1]
         pv = prov[q] if flat else None
-        vs = [_vertex(ctx, win, allc, allv, v, pv, var) for v in vs_idx]
+        if two and not front[q]:
+            vs = [_vertex(ctx, win, allc, allv_back, v, pv, var_back) for v in vs_idx]
+        else:
+            vs = [_vertex(ctx, win, allc, allv, v, pv, var) for v in vs_idx]
         if mode_q == C.GL_FILL:
             _emit(ctx, C.GL_POLYGON_TOKEN, vs, count=len(vs))
         elif mode_q == C.GL_LINE:
