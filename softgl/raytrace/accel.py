@@ -122,7 +122,7 @@ def csg_hit(ci, ck, ct, pi, pf, tree, ox, oy, oz, dx, dy, dz, tmin, tmax):
     return best, bp, bs
 
 
-@jit
+@jit_inline
 def object_hit(pi, pf, refs, ci, ck, ct, j, ox, oy, oz, dx, dy, dz, tmin, tmax):
     """Nearest hit of scene object j: (t, prim, surface); prim -1 if none."""
     ref = refs[j]
@@ -474,6 +474,7 @@ def _bvh_query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ox, oy, oz, dx, dy,
         else:
             if sp + 2 > STACK:
                 continue
+            # visit the child on the ray's side of the split first (pushed last)
             ax = ni[node, 2]
             d = dx if ax == 0 else (dy if ax == 1 else dz)
             if d < 0.0:

@@ -372,8 +372,49 @@ class Parser:
 
     def parse_vector(self, size=3):
         tok = self.peek()
+        fast = self._literal_vector()
+        if fast is not None:
+            return _as_vector(self, fast, size, tok)
         v = self.parse_expression()
         return _as_vector(self, v, size, tok)
+
+    def _literal_vector(self):
+        """Fast path for a plain literal like <1, -2.5, 3> that is not part of a larger
+        expression (meshes are millions of these); None when it does not apply."""
+        frame = self.frames[-1]
+        toks = frame.tokens
+        i = frame.pos
+        if toks[i][0] != SYM or toks[i][1] != "<":
+            return None
+        i += 1
+        comps = []
+        while True:
+            t = toks[i]
+            sign = 1.0
+            if t[0] == SYM and t[1] == "-":
+                sign = -1.0
+                i += 1
+                t = toks[i]
+            if t[0] != NUM:
+                return None
+            comps.append(sign * t[1])
+            i += 1
+            t = toks[i]
+            if t[0] != SYM:
+                return None
+            if t[1] == ">":
+                break
+            if t[1] != ",":
+                return None
+            i += 1
+        nxt = toks[i + 1]
+        if nxt[0] == SYM and nxt[1] in ("+", "-", "*", "/", ".", "<", ">", "=", "!=", "<=",
+                                         ">=", "&", "|", "?"):
+            return None
+        if not 2 <= len(comps) <= 5:
+            return None
+        frame.pos = i + 1
+        return tuple(comps)
 
     def parse_expression(self, in_vector=False):
         self._enter()
@@ -921,7 +962,7 @@ class Parser:
     def parse_pigment_block(self, base=None):
         self.expect_sym("{")
         self._enter()
-        pig = _copy_value(base) if base is not None else M.Pigment()
+        pig = _shallow(base) if base is not None else M.Pigment()
         tok = self.peek()
         if tok[0] == IDENT and tok[1] in self.symbols:
             k, val = self.symbols[tok[1]]
@@ -1059,7 +1100,7 @@ class Parser:
 
     def parse_finish_block(self, base=None):
         self.expect_sym("{")
-        fin = _copy_value(base) if base is not None else M.Finish()
+        fin = _shallow(base) if base is not None else M.Finish()
         tok = self.peek()
         if tok[0] == IDENT and tok[1] in self.symbols and self.symbols[tok[1]][0] == "finish":
             self.next()
@@ -1134,7 +1175,7 @@ class Parser:
 
     def parse_normal_block(self, base=None):
         self.expect_sym("{")
-        nrm = _copy_value(base) if base is not None else M.Normal()
+        nrm = _shallow(base) if base is not None else M.Normal()
         tok = self.peek()
         if tok[0] == IDENT and tok[1] in self.symbols and self.symbols[tok[1]][0] == "normal":
             self.next()
@@ -1163,7 +1204,7 @@ class Parser:
 
     def parse_interior_block(self, base=None):
         self.expect_sym("{")
-        it = _copy_value(base) if base is not None else M.Interior()
+        it = _shallow(base) if base is not None else M.Interior()
         tok = self.peek()
         if tok[0] == IDENT and tok[1] in self.symbols and self.symbols[tok[1]][0] == "interior":
             self.next()
@@ -1326,9 +1367,12 @@ class Parser:
         return prim
 
     def _check_finite(self, params, tok):
+        def bad(v):
+            if isinstance(v, (tuple, list)):
+                return any(bad(c) for c in v)
+            return not math.isfinite(v) or abs(v) > 1e15
         for k, v in params.items():
-            flat = np.asarray(v, dtype=float).ravel()
-            if not np.all(np.isfinite(flat)) or np.any(np.abs(flat) > 1e15):
+            if bad(v):
                 raise self.error(f"non-finite or huge value in '{k}'", tok)
 
     def _mesh(self, start_tok):
@@ -1635,6 +1679,12 @@ def _binop(p, tok, a, b, op):
         return a / b
     except ZeroDivisionError:
         raise p.error("division by zero", tok)
+
+
+def _shallow(v):
+    """Copy of a texture part: its fields are replaced, never mutated, when modified."""
+    import copy
+    return copy.copy(v)
 
 
 def _copy_value(v):
