@@ -27,7 +27,7 @@ def command(compiled=True, in_begin=False):
     (otherwise it sets GL_INVALID_OPERATION there and is ignored, §2.6.3)."""
     def decorate(func):
         @functools.wraps(func)
-        def entry(*args):
+        def entry(*args, **kwargs):
             if _im.in_begin and not in_begin:
                 fail(GL_INVALID_OPERATION, entry, args)
                 return None
@@ -37,7 +37,7 @@ def command(compiled=True, in_begin=False):
                     rec.record_call(func, args)
                     if not rec.execute:
                         return None
-            return func(*args)
+            return func(*args, **kwargs)
         entry.__wrapped__ = func
         return entry
     return decorate

@@ -51,12 +51,12 @@ def _call_list(name, _depth=0):
     _dl.execute(_cx.get(), int(name), _depth)
 
 
-_call_list._calls_list = True
-
-
 @command(in_begin=True)
-def glCallList(list):
-    _call_list(list)
+def glCallList(list, _depth=0):
+    _call_list(list, _depth)
+
+
+glCallList.__wrapped__._calls_list = True     # executed from a list: pass the nesting depth
 
 
 _LIST_TYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
@@ -77,7 +77,7 @@ def _names_of(n, type_, lists):
 
 
 @command(in_begin=True)
-def glCallLists(n, type=None, lists=None):
+def glCallLists(n, type=None, lists=None, _depth=0):
     """glCallLists(n, type, lists), or PyOpenGL's glCallLists(lists) with the count and
     type taken from the sequence or byte string."""
     ctx = _cx.get()
@@ -99,7 +99,10 @@ def glCallLists(n, type=None, lists=None):
         return
     base = ctx.state.list_base
     for name in _names_of(n, type, lists):
-        _call_list(base + int(name))
+        _call_list(base + int(name), _depth)
+
+
+glCallLists.__wrapped__._calls_list = True
 
 
 @command()

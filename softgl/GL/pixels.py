@@ -289,8 +289,10 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     elif width > 0 and height > 0 and bitmap is not None:
         bits = PX.unpack_bitmap(st.unpack, width, height, bitmap)
         fb = ctx.framebuffer
-        x0 = math.floor(st.raster_pos[0] - float(xorig))
-        y0 = math.floor(st.raster_pos[1] - float(yorig))
+        # a small epsilon before truncating, as Mesa (and SGI's GL) do, so that a raster
+        # position a rounding error below an integer does not drop a whole pixel
+        x0 = math.floor(st.raster_pos[0] + 1e-4 - float(xorig))
+        y0 = math.floor(st.raster_pos[1] + 1e-4 - float(yorig))
         sx0, sy0, sx1, sy1 = pipeline.scissor_rect(ctx)
         cols = np.arange(x0, x0 + width)
         rows = np.arange(y0, y0 + height)

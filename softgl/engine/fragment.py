@@ -18,6 +18,7 @@ from softgl.engine import fragment_state as F
 from softgl.engine import fragment_tests as T
 from softgl.engine import phong as PH
 from softgl.engine import texture as TEX
+from softgl.engine.framebuffer import DEPTH_MAX
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
@@ -31,7 +32,7 @@ def fill_constant_color(n, rgba, r, g, b, a):
         rgba[3, i] = a
 
 
-@njit(**_JIT)
+@njit(inline="always", **_JIT)
 def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, const_rgba,
                is_polygon, colors, colors32, depth, stencil, draw_bufs, fsi, fsf,
                stipple, tex_images, tex_desc, tex_params):
@@ -106,6 +107,59 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
     else:
         for k in range(draw_bufs.shape[0]):
             B.blend_logic_write(colors[draw_bufs[k], y], x0, n, rgba, mask, fsi, fsf)
+
+
+@njit(inline="always", **_JIT)
+def constant_path(fsi, is_polygon):
+    """True when a flat-coloured primitive needs no per-fragment work but the depth test
+    and the write (shade_constant_span then does the whole pipeline)."""
+    return (fsi[F.SIMPLE_WRITE] != 0 and fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0
+            and fsi[F.FOG] == 0 and fsi[F.PHONG_SLOT] == 0
+            and not (is_polygon and fsi[F.POLYGON_STIPPLE]))
+
+
+@njit(inline="always", **_JIT)
+def pack_constant(const_rgba, fsi):
+    a = 255 if fsi[F.ALPHA_BITS] == 0 else B.to_unorm8(const_rgba[3])
+    return B.pack_rgba8(B.to_unorm8(const_rgba[0]), B.to_unorm8(const_rgba[1]),
+                        B.to_unorm8(const_rgba[2]), a)
+
+
+@njit(inline="always", **_JIT)
+def shade_constant_span(y, x0, n, zs, zx, packed, colors32, depth, draw_bufs, fsi):
+    """shade_span for a flat-coloured span with nothing but the depth test before the write
+    (see constant_path): depth zs + zx i, one fused loop per buffer."""
+    write_color = fsi[F.ANY_COLOR_WRITE] != 0
+    nbuf = draw_bufs.shape[0]
+    if fsi[F.DEPTH_TEST] == 0:
+        if write_color:
+            for k in range(nbuf):
+                row = colors32[draw_bufs[k], y]
+                for i in range(n):
+                    row[x0 + i] = packed
+        return
+    drow = depth[y]
+    func = fsi[F.DEPTH_FUNC]
+    dwrite = fsi[F.DEPTH_WRITE] != 0
+    if func == F.FUNC_LESS and dwrite and write_color and nbuf == 1:
+        row = colors32[draw_bufs[0], y]
+        for i in range(n):                   # the common case as one vectorisable loop
+            zf = min(1.0, max(0.0, zs + zx * i))
+            z = np.uint32(zf * DEPTH_MAX + 0.5)
+            zb = drow[x0 + i]
+            ok = z < zb
+            drow[x0 + i] = z if ok else zb
+            row[x0 + i] = packed if ok else row[x0 + i]
+        return
+    for i in range(n):
+        zf = min(1.0, max(0.0, zs + zx * i))
+        z = np.uint32(zf * DEPTH_MAX + 0.5)
+        if T.compare(func, z, drow[x0 + i]):
+            if dwrite:
+                drow[x0 + i] = z
+            if write_color:
+                for k in range(nbuf):
+                    colors32[draw_bufs[k], y, x0 + i] = packed
 
 
 def empty_texture_arguments():

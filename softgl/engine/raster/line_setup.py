@@ -176,15 +176,15 @@ def segment_parallelogram(x1, y1, x2, y2, width):
 
 @njit(**_JIT)
 def line_quads(win, var, segs, width, fb_height, flat, prov):
-    """Two triangles per segment: corner window coordinates (4L, 4) (x, y, z, 1/w in GL's
-    y-up frame), corner varyings (4L, K) and triangles (2L, 3).  Varyings, depth and 1/w
+    """One convex quadrilateral per segment: corner window coordinates (4L, 4) (x, y, z,
+    1/w in GL's y-up frame), corner varyings (4L, K) and quads (L, 4).  Varyings, depth and 1/w
     vary along the major axis as on the segment; with flat shading every corner takes the
     colour of the segment's provoking vertex."""
     L = segs.shape[0]
     K = var.shape[1]
     out_win = np.zeros((4 * L, 4), np.float64)
     out_var = np.zeros((4 * L, K), np.float32)
-    tris = np.zeros((2 * L, 3), np.int32)
+    quads = np.zeros((L, 4), np.int32)
     n = 0
     w32 = F32(width)
     H = F32(fb_height)
@@ -223,10 +223,10 @@ def line_quads(win, var, segs, width, fb_height, flat, prov):
             if flat:
                 for j in range(4):
                     out_var[base + k, j] = var[prov[s], j]
-        tris[2 * n, 0], tris[2 * n, 1], tris[2 * n, 2] = base, base + 1, base + 2
-        tris[2 * n + 1, 0], tris[2 * n + 1, 1], tris[2 * n + 1, 2] = base, base + 2, base + 3
+        for k in range(4):
+            quads[n, k] = base + k
         n += 1
-    return out_win[:4 * n], out_var[:4 * n], tris[:2 * n]
+    return out_win[:4 * n], out_var[:4 * n], quads[:n]
 
 
 @njit(**_JIT)

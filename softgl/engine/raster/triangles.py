@@ -1,19 +1,22 @@
-"""Polygon rasterization (§3.5.1): triangles by edge functions in sub-pixel fixed point.
+"""Polygon rasterization (§3.5.1): convex primitives by edge functions in sub-pixel fixed point.
 
-A fragment is produced for each pixel whose centre lies inside the triangle.  Vertices are
-snapped to 1/256 pixel (SUBPIXEL_BITS = 8, as llvmpipe does); the three edge functions are
-then exact integers, and a centre exactly on an edge belongs to the triangle when the edge
-is a left edge or a bottom edge (the bottom-left rule Mesa uses for GL's lower-left
-origin), so that triangles sharing an edge never
-both produce, nor both miss, a fragment on it.  For each row the covered columns follow
-from the edge functions by exact integer division, so no pixel outside is ever visited.
+A fragment is produced for each pixel whose centre lies inside the primitive.  Vertices are
+snapped to 1/256 pixel (SUBPIXEL_BITS = 8, as llvmpipe does); the edge functions are then
+exact integers, and a centre exactly on an edge belongs to the primitive when the edge is
+a left edge or a bottom edge (the bottom-left rule Mesa uses for GL's lower-left origin),
+so that primitives sharing an edge never both produce, nor both miss, a fragment on it.
+For each row the covered columns follow from the edge functions by exact integer division,
+kept incrementally from row to row (a quotient and a remainder per edge), so no pixel
+outside is ever visited.
 
-Attributes are interpolated perspective-correctly (§3.5.1, eq. 3.9): every varying a is
-carried as a/w and 1/w, both linear in window space; depth is linear in window space.
+The primitives are triangles, or the convex quadrilaterals that line segments become
+(raster/line_setup.py); attributes are planes through the first three vertices.  Every
+varying a is carried as a/w and 1/w, both linear in window space, so the interpolation is
+perspective-correct (§3.5.1, eq. 3.9); depth is linear in window space.
 
-The work is split into horizontal bands of rows; each band is rasterized by one thread
-with the triangles overlapping it in submission order, so the image does not depend on
-the number of threads.
+The work is split into horizontal bands of rows; each band is rasterized by one thread with
+the primitives overlapping it in submission order, so the image does not depend on the
+number of threads.
 """
 import numpy as np
 from numba import njit, prange
@@ -25,38 +28,46 @@ from softgl.engine.framebuffer import DEPTH_MAX
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 HALF = SUBPIXEL // 2
-BAND_HEIGHT = 16
+BAND_HEIGHT = 16                        # the smallest band; see band_height()
 DEPTH_UNIT = 1.0 / (1 << 24)            # r of glPolygonOffset: the depth buffer's resolution
 
-# per-triangle flags
+# per-primitive flags
 BACK_FACING = 1       # use the back colours (two-sided lighting)
 FLAT = 2              # flat shading: the colour of the provoking vertex everywhere
 NOT_POLYGON = 4       # a line's parallelogram: polygon stipple does not apply
 
+_JIT = dict(cache=True, error_model="numpy", nogil=True)
 
-@njit(cache=True, error_model="numpy", nogil=True)
+
+@njit(**_JIT)
 def snap(v):
     return np.int64(np.floor(v * SUBPIXEL + 0.5))
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
-def bin_rows(win, tris, band_height, nbands, xlo, ylo, xhi, yhi):
-    """Assign triangles to the bands of rows their bounding boxes overlap, in order.
+@njit(**_JIT)
+def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi):
+    """Assign primitives to the bands of rows their bounding boxes overlap, in order.
 
     Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]]."""
-    T = tris.shape[0]
-    first = np.empty(T, np.int64)
-    last = np.empty(T, np.int64)
+    P = prims.shape[0]
+    nv = prims.shape[1]
+    first = np.empty(P, np.int64)
+    last = np.empty(P, np.int64)
     counts = np.zeros(nbands + 1, np.int64)
-    for t in range(T):
-        a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
-        y0 = min(win[a, 1], win[b, 1], win[c, 1])
-        y1 = max(win[a, 1], win[b, 1], win[c, 1])
-        x0 = min(win[a, 0], win[b, 0], win[c, 0])
-        x1 = max(win[a, 0], win[b, 0], win[c, 0])
-        r0 = max(np.int64(np.floor(y0 - 0.5)), ylo)
-        r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1)
-        if r1 < r0 or x1 < xlo or x0 > xhi or not (y0 == y0 and x0 == x0):
+    for t in range(P):
+        y0 = np.inf
+        y1 = -np.inf
+        x0 = np.inf
+        x1 = -np.inf
+        for e in range(nv):
+            v = prims[t, e]
+            y0 = min(y0, win[v, 1])
+            y1 = max(y1, win[v, 1])
+            x0 = min(x0, win[v, 0])
+            x1 = max(x1, win[v, 0])
+        r0 = max(np.int64(np.floor(y0 - 0.5)), ylo) if y0 == y0 else 1
+        r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1) if y1 == y1 else 0
+        if r1 < r0 or x1 < xlo or x0 > xhi or not (x0 == x0 and x1 == x1):
             first[t] = 1
             last[t] = 0
             continue
@@ -67,14 +78,14 @@ def bin_rows(win, tris, band_height, nbands, xlo, ylo, xhi, yhi):
     offsets = np.cumsum(counts)
     fill = offsets[:-1].copy()
     ids = np.empty(offsets[-1], np.int32)
-    for t in range(T):
+    for t in range(P):
         for bnd in range(first[t], last[t] + 1):
             ids[fill[bnd]] = t
             fill[bnd] += 1
     return offsets, ids
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@njit(inline="always", **_JIT)
 def _plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det):
     """Gradient (d/dx, d/dy) of the linear function through three values."""
     d1 = f1 - f0
@@ -82,92 +93,150 @@ def _plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det):
     return (d1 * dy2 - d2 * dy1) * inv_det, (d2 * dx1 - d1 * dx2) * inv_det
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
-def raster_band(band, band_height, offsets, ids, win, var, back, tris, tflags, tprov,
+@njit(inline="always", **_JIT)
+def _floor_div(n, d):
+    """floor(n / d) and the remainder for d > 0, by a float division corrected to be exact
+    (an integer division costs several times more, and setup runs once per primitive)."""
+    q = np.int64(np.floor(np.float64(n) / np.float64(d)))
+    r = n - q * d
+    if r < 0:
+        q -= 1
+        r += d
+    elif r >= d:
+        q += 1
+        r -= d
+    return q, r
+
+
+@njit(**_JIT)
+def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, tprov,
                 offset_factor, offset_units, colors, colors32, depth, stencil, draw_bufs,
                 fsi, fsf, stipple, tex_images, tex_desc, tex_params):
-    """Rasterize every triangle of one band of rows, in order."""
+    """Rasterize every primitive of one band of rows, in order."""
     K = var.shape[1]
     W = colors32.shape[2]
+    NV = prims.shape[1]
     sx0, sy0, sx1, sy1 = fsi[F.SCISSOR_X0], fsi[F.SCISSOR_Y0], fsi[F.SCISSOR_X1], fsi[F.SCISSOR_Y1]
     row0 = max(band * band_height, sy0)
     row1 = min(band * band_height + band_height, sy1)       # exclusive
+    xlo = max(sx0, 0)
+    xhi = min(sx1, W) - 1
     zspan = np.empty(W, np.uint32)
     rgba = np.empty((4, W), np.float32)
     vspan = np.empty((K, W), np.float32)
     mask = np.empty(W, np.uint8)
     cov = np.ones(W, np.float32)
+    wspan = np.empty(W, np.float64)
     planes = np.zeros((K + 1, 3), np.float64)      # a/w planes of the varyings, then 1/w
     pgrad = np.zeros((K + 1, 2), np.float64)
     pbase = np.zeros(K + 1, np.float64)
     const_rgba = np.zeros(4, np.float32)
+    X = np.empty(4, np.int64)
+    Y = np.empty(4, np.int64)
+    vi = np.empty(4, np.int64)
+    # per edge: kind (1 left bound, -1 right bound, 0 horizontal), quotient, remainder,
+    # divisor, quotient and remainder steps per row; horizontal: value and its step
+    ekind = np.empty(4, np.int64)
+    eq = np.empty(4, np.int64)
+    er = np.empty(4, np.int64)
+    ed = np.empty(4, np.int64)
+    esq = np.empty(4, np.int64)
+    esr = np.empty(4, np.int64)
     nb = back.shape[1]
+    need_planes = fsi[F.TEXTURE_UNITS_ON] != 0
     for j in range(offsets[band], offsets[band + 1]):
         t = ids[j]
-        i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
-        X0, Y0 = snap(win[i0, 0]), snap(win[i0, 1])
-        X1, Y1 = snap(win[i1, 0]), snap(win[i1, 1])
-        X2, Y2 = snap(win[i2, 0]), snap(win[i2, 1])
-        area2 = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
+        for e in range(NV):
+            vi[e] = prims[t, e]
+            X[e] = snap(win[vi[e], 0])
+            Y[e] = snap(win[vi[e], 1])
+        area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0])
         if area2 == 0:
-            continue                     # zero area: no fragments (§3.5.1)
+            if NV == 3:
+                continue                 # zero area: no fragments (§3.5.1)
+            area2 = (X[2] - X[0]) * (Y[3] - Y[0]) - (X[3] - X[0]) * (Y[2] - Y[0])
+            if area2 == 0:
+                continue
         if area2 < 0:                    # make the vertex order counter-clockwise
-            i1, i2 = i2, i1
-            X1, Y1, X2, Y2 = X2, Y2, X1, Y1
-        # edge functions E = A X + B Y + C, positive inside; bias 1 excludes a centre on a
-        # right or top edge, bias 0 keeps it on a left or bottom edge (Mesa's convention
-        # for GL's lower-left origin)
-        A0, B0 = Y0 - Y1, X1 - X0
-        A1, B1 = Y1 - Y2, X2 - X1
-        A2, B2 = Y2 - Y0, X0 - X2
-        C0 = X0 * Y1 - X1 * Y0
-        C1 = X1 * Y2 - X2 * Y1
-        C2 = X2 * Y0 - X0 * Y2
-        k0 = 0 if (A0 > 0 or (A0 == 0 and B0 > 0)) else 1
-        k1 = 0 if (A1 > 0 or (A1 == 0 and B1 > 0)) else 1
-        k2 = 0 if (A2 > 0 or (A2 == 0 and B2 > 0)) else 1
-        ymin = min(Y0, Y1, Y2)
-        ymax = max(Y0, Y1, Y2)
+            for e in range(NV // 2):
+                a, b = e + 1, NV - 1 - e
+                if a < b:
+                    vi[a], vi[b] = vi[b], vi[a]
+                    X[a], X[b] = X[b], X[a]
+                    Y[a], Y[b] = Y[b], Y[a]
+        ymin = Y[0]
+        ymax = Y[0]
+        for e in range(1, NV):
+            ymin = min(ymin, Y[e])
+            ymax = max(ymax, Y[e])
         ra = max(row0, -((HALF - ymin) // SUBPIXEL))        # ceil((ymin - HALF) / SUBPIXEL)
         rb = min(row1 - 1, (ymax - HALF) // SUBPIXEL)
         if rb < ra:
             continue
+        # edge functions E = A X + B Y + C, positive inside.  A centre on the edge (E = 0)
+        # counts for a left or bottom edge (bias 0), not for a right or top one (bias 1).
+        # For row y the condition E(256 x + 128, Yc) >= bias is x >= / <= floor(N / d)
+        # with N changing by 256 B from row to row.
+        Yc0 = ra * SUBPIXEL + HALF
+        for e in range(NV):
+            a = e
+            b = e + 1 if e + 1 < NV else 0
+            A = Y[a] - Y[b]
+            B = X[b] - X[a]
+            C = X[a] * Y[b] - X[b] * Y[a]
+            k = 0 if (A > 0 or (A == 0 and B > 0)) else 1
+            if A == 0:
+                ekind[e] = 0
+                eq[e] = B * Yc0 + C - k          # inside while >= 0
+                esq[e] = B * SUBPIXEL
+                continue
+            # N = D + HALF A - k, D = B Yc + C: left bound x >= -floor(-N' ...), see below
+            N = B * Yc0 + C + HALF * A - k
+            d = SUBPIXEL * A if A > 0 else -SUBPIXEL * A
+            if A > 0:
+                ekind[e] = 1                     # x >= ceil(-N / d) = -floor(N / d)
+            else:
+                ekind[e] = -1                    # x <= floor(N / d)
+            q, r = _floor_div(N, d)
+            eq[e] = q
+            er[e] = r
+            ed[e] = d
+            sq, sr = _floor_div(B * SUBPIXEL, d)
+            esq[e] = sq
+            esr[e] = sr
         # attribute planes, relative to vertex 0
-        fx0 = X0 / SUBPIXEL
-        fy0 = Y0 / SUBPIXEL
-        dx1 = (X1 - X0) / SUBPIXEL
-        dy1 = (Y1 - Y0) / SUBPIXEL
-        dx2 = (X2 - X0) / SUBPIXEL
-        dy2 = (Y2 - Y0) / SUBPIXEL
-        inv_det = 1.0 / (dx1 * dy2 - dx2 * dy1)
+        i0, i1, i2 = vi[0], vi[1], vi[2]
+        fx0 = X[0] / SUBPIXEL
+        fy0 = Y[0] / SUBPIXEL
+        dx1 = (X[1] - X[0]) / SUBPIXEL
+        dy1 = (Y[1] - Y[0]) / SUBPIXEL
+        dx2 = (X[2] - X[0]) / SUBPIXEL
+        dy2 = (Y[2] - Y[0]) / SUBPIXEL
+        det = dx1 * dy2 - dx2 * dy1
+        if det == 0.0:                           # a quad whose first three are collinear
+            i2 = vi[3]
+            dx2 = (X[3] - X[0]) / SUBPIXEL
+            dy2 = (Y[3] - Y[0]) / SUBPIXEL
+            det = dx1 * dy2 - dx2 * dy1
+        inv_det = 1.0 / det
         z0 = win[i0, 2]
         zx, zy = _plane(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_det)
         if offset_factor != 0.0 or offset_units != 0.0:
             z0 += offset_factor * max(abs(zx), abs(zy)) + offset_units * DEPTH_UNIT
         q0, q1, q2 = win[i0, 3], win[i1, 3], win[i2, 3]
         qx, qy = _plane(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
-        pgrad[K, 0] = qx
-        pgrad[K, 1] = qy
+        affine = q0 == q1 and q0 == q2                 # 1/w constant (orthographic)
+        inv_q0 = 1.0 / q0 if q0 != 0.0 else 0.0
         flags = tflags[t]
         use_back = (flags & BACK_FACING) != 0
-        flat = (flags & FLAT) != 0
-        for k in range(K):
-            if k < nb and use_back:
-                a0, a1, a2 = back[i0, k], back[i1, k], back[i2, k]
-            else:
-                a0, a1, a2 = var[i0, k], var[i1, k], var[i2, k]
-            p0 = a0 * q0
-            pbase[k] = p0
-            pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
+        is_polygon = (flags & NOT_POLYGON) == 0
         # constant colour: flat shading, or all three vertices alike
         pv = tprov[t]
-        if flat:
-            const = True
-            for c in range(4):
+        const = True
+        for c in range(4):
+            if (flags & FLAT) != 0:
                 const_rgba[c] = back[pv, c] if (use_back and c < nb) else var[pv, c]
-        else:
-            const = True
-            for c in range(4):
+            else:
                 if use_back and c < nb:
                     a0, a1, a2 = back[i0, c], back[i1, c], back[i2, c]
                 else:
@@ -175,36 +244,40 @@ def raster_band(band, band_height, offsets, ids, win, var, back, tris, tflags, t
                 if a0 != a1 or a0 != a2:
                     const = False
                 const_rgba[c] = a0
+        for k in range(K):
+            if const and k < 4:
+                continue
+            if k < nb and use_back:
+                a0, a1, a2 = back[i0, k], back[i1, k], back[i2, k]
+            else:
+                a0, a1, a2 = var[i0, k], var[i1, k], var[i2, k]
+            p0 = a0 * q0
+            pbase[k] = p0
+            pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
+        fast = const and K == 4 and FR.constant_path(fsi, is_polygon)
+        packed = FR.pack_constant(const_rgba, fsi)
         for y in range(ra, rb + 1):
-            Yc = y * SUBPIXEL + HALF
-            xl = max(sx0, 0)
-            xr = min(sx1, W) - 1
+            xl = xlo
+            xr = xhi
             empty = False
-            # edge 0
-            D = B0 * Yc + C0
-            R = k0 - D - HALF * A0
-            if A0 > 0:
-                xl = max(xl, -((-R) // (SUBPIXEL * A0)))
-            elif A0 < 0:
-                xr = min(xr, (-R) // (-SUBPIXEL * A0))
-            elif D < k0:
-                empty = True
-            D = B1 * Yc + C1
-            R = k1 - D - HALF * A1
-            if A1 > 0:
-                xl = max(xl, -((-R) // (SUBPIXEL * A1)))
-            elif A1 < 0:
-                xr = min(xr, (-R) // (-SUBPIXEL * A1))
-            elif D < k1:
-                empty = True
-            D = B2 * Yc + C2
-            R = k2 - D - HALF * A2
-            if A2 > 0:
-                xl = max(xl, -((-R) // (SUBPIXEL * A2)))
-            elif A2 < 0:
-                xr = min(xr, (-R) // (-SUBPIXEL * A2))
-            elif D < k2:
-                empty = True
+            for e in range(NV):
+                kind = ekind[e]
+                if kind == 1:
+                    xl = max(xl, -eq[e])
+                elif kind == -1:
+                    xr = min(xr, eq[e])
+                elif eq[e] < 0:
+                    empty = True
+            # step every edge to the next row
+            for e in range(NV):
+                if ekind[e] == 0:
+                    eq[e] += esq[e]
+                else:
+                    eq[e] += esq[e]
+                    er[e] += esr[e]
+                    if er[e] >= ed[e]:
+                        eq[e] += 1
+                        er[e] -= ed[e]
             if empty or xr < xl:
                 continue
             n = xr - xl + 1
@@ -212,65 +285,85 @@ def raster_band(band, band_height, offsets, ids, win, var, back, tris, tflags, t
             ex = xl + 0.5 - fx0
             ey = y + 0.5 - fy0
             zs = z0 + zx * ex + zy * ey
+            if fast:
+                FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth, draw_bufs, fsi)
+                continue
             for i in range(n):
-                zf = zs + zx * i
-                zf = min(1.0, max(0.0, zf))
+                zf = min(1.0, max(0.0, zs + zx * i))
                 zspan[i] = np.uint32(zf * DEPTH_MAX + 0.5)
                 mask[i] = 1
             qs = q0 + qx * ex + qy * ey
-            # the span's planes: value at its first pixel, d/dx, d/dy (for texture LOD)
-            for k in range(K):
-                planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                planes[k, 1] = pgrad[k, 0]
-                planes[k, 2] = pgrad[k, 1]
-            planes[K, 0] = qs
-            planes[K, 1] = qx
-            planes[K, 2] = qy
+            if need_planes:
+                # the span's planes: value at its first pixel, d/dx, d/dy (texture LOD)
+                for k in range(K):
+                    planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                    planes[k, 1] = pgrad[k, 0]
+                    planes[k, 2] = pgrad[k, 1]
+                planes[K, 0] = qs
+                planes[K, 1] = qx
+                planes[K, 2] = qy
+            # perspective correction: one division per pixel, or none when 1/w is constant
+            if affine:
+                for i in range(n):
+                    wspan[i] = inv_q0
+            else:
+                for i in range(n):
+                    wspan[i] = 1.0 / (qs + qx * i)
             for k in range(K):
                 if const and k < 4:
                     continue
-                ps = planes[k, 0]
+                ps = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
                 pxk = pgrad[k, 0]
                 if k < 4:
                     for i in range(n):
-                        rgba[k, i] = (ps + pxk * i) / (qs + qx * i)
+                        rgba[k, i] = (ps + pxk * i) * wspan[i]
                 else:
                     for i in range(n):
-                        vspan[k, i] = (ps + pxk * i) / (qs + qx * i)
+                        vspan[k, i] = (ps + pxk * i) * wspan[i]
             FR.shade_span(y, xl, n, zspan, rgba, vspan, planes, mask, cov, False, const,
-                          const_rgba, (flags & NOT_POLYGON) == 0, colors, colors32, depth, stencil, draw_bufs, fsi, fsf,
-                          stipple, tex_images, tex_desc, tex_params)
+                          const_rgba, is_polygon, colors, colors32, depth, stencil,
+                          draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def raster_triangles(band_height, offsets, ids, win, var, back, tris, tflags, tprov,
+def raster_triangles(band_height, offsets, ids, win, var, back, prims, tflags, tprov,
                      offset_factor, offset_units, colors, colors32, depth, stencil,
                      draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params):
-    """All bands in parallel; each band's triangles in order."""
+    """All bands in parallel; each band's primitives in order."""
     nbands = offsets.shape[0] - 1
     for band in prange(nbands):
         if offsets[band + 1] > offsets[band]:
-            raster_band(band, band_height, offsets, ids, win, var, back, tris, tflags, tprov,
+            raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, tprov,
                         offset_factor, offset_units, colors, colors32, depth, stencil,
                         draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params)
 
 
-def draw_triangles(target, win, var, back, tris, tflags, tprov, offset, fsi, fsf, stipple,
+def band_height(height):
+    """Rows per band: few bands (a primitive crossing into another band is set up again
+    there), but a few per thread so that the threads share the work evenly."""
+    import numba
+    bands = 4 * numba.get_num_threads() if numba.get_num_threads() > 1 else 1
+    return max(BAND_HEIGHT, -(-height // bands))
+
+
+def draw_triangles(target, win, var, back, prims, tflags, tprov, offset, fsi, fsf, stipple,
                    tex_args):
-    """Rasterize triangles (window coordinates) into the target framebuffer arrays.
+    """Rasterize triangles (prims (T, 3)) or convex quadrilaterals (prims (T, 4)) given in
+    window coordinates into the target framebuffer arrays.
 
     target: (colors, colors32, depth, stencil, draw_bufs); offset: (factor, units)."""
-    if tris.shape[0] == 0:
+    if prims.shape[0] == 0:
         return
     colors, colors32, depth, stencil, draw_bufs = target
     H = colors32.shape[1]
     W = colors32.shape[2]
-    nbands = (H + BAND_HEIGHT - 1) // BAND_HEIGHT
-    offsets, ids = bin_rows(win, tris, BAND_HEIGHT, nbands, max(0, int(fsi[F.SCISSOR_X0])),
+    bh = band_height(H)
+    nbands = (H + bh - 1) // bh
+    offsets, ids = bin_rows(win, prims, bh, nbands, max(0, int(fsi[F.SCISSOR_X0])),
                             max(0, int(fsi[F.SCISSOR_Y0])), min(W, int(fsi[F.SCISSOR_X1])),
                             min(H, int(fsi[F.SCISSOR_Y1])))
     if ids.shape[0] == 0:
         return
-    raster_triangles(BAND_HEIGHT, offsets, ids, win, var, back, tris, tflags, tprov,
+    raster_triangles(bh, offsets, ids, win, var, back, prims, tflags, tprov,
                      float(offset[0]), float(offset[1]), colors, colors32, depth, stencil,
                      draw_bufs, fsi, fsf, stipple, *tex_args)
