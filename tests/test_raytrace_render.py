@@ -186,3 +186,43 @@ def test_cli_writes_png(tmp_path):
     bad = tmp_path / "bad.pov"
     bad.write_text("sphere { 0, 1 wobble }")
     assert main([str(bad), "-o", str(tmp_path / "x.png"), "--quiet"]) == 1
+
+
+def _lin(c):
+    return ((np.asarray(c, float) / 255.0 + 0.055) / 1.055) ** 2.4
+
+
+def test_no_shadow_and_shadowless():
+    # seen from above; the light at the left throws the sphere's shadow to x = +1
+    base = ("camera { orthographic location <0, 5, 0> sky z look_at 0 right 4*x up 4*y }"
+            " background { rgb 0 } light_source { <-10, 10, 0> rgb 1 %s }"
+            " plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }"
+            " sphere { <0, 1, 0>, 0.5 pigment { rgb 0.5 } %s }")
+    shadowed = rt.loads(base % ("", "")).render(32, 32)
+    no_shadow = rt.loads(base % ("", "no_shadow")).render(32, 32)
+    shadowless = rt.loads(base % ("shadowless", "")).render(32, 32)
+    spot = (16, 24)                        # floor at x = +1, z = 0
+    assert shadowed[spot].max() == 0
+    assert no_shadow[spot].min() > 200 and shadowless[spot].min() > 200
+    far = (16, 2)                          # floor at x = -1.8: lit in all three
+    assert shadowed[far].tolist() == no_shadow[far].tolist() == shadowless[far].tolist()
+
+
+def test_light_fade_follows_povray_formula():
+    # attenuation = 2 / (1 + (d / fade_distance) ^ fade_power)
+    text = ("camera { orthographic location <0, 0, -5> look_at 0 right 0.1*x up 0.1*y }"
+            " light_source { <0, 0, -%g> rgb 0.5 fade_distance 2 fade_power 2 }"
+            " plane { z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }")
+    for d in (1.0, 2.0, 4.0):
+        c = _lin(rt.loads(text % d).render(2, 2)[0, 0])
+        np.testing.assert_allclose(c, 0.5 * 2 / (1 + (d / 2) ** 2), rtol=0.02)
+
+
+def test_matrix_and_transform_equal_translate_rotate():
+    a = rt.loads("camera { location <0, 0, -6> look_at 0 } light_source { <3, 4, -5> rgb 1 }"
+                 " box { -0.5, 0.5 rotate <0, 0, 30> translate <0.5, 0.2, 0> pigment { rgb 1 } }")
+    c, s = np.cos(np.radians(30)), np.sin(np.radians(30))
+    b = rt.loads("camera { location <0, 0, -6> look_at 0 } light_source { <3, 4, -5> rgb 1 }"
+                 f" #declare T = transform {{ matrix <{c}, {s}, 0, {-s}, {c}, 0, 0, 0, 1, 0.5, 0.2, 0> }}"
+                 " box { -0.5, 0.5 transform T pigment { rgb 1 } }")
+    np.testing.assert_array_equal(a.render(40, 30), b.render(40, 30))

@@ -87,6 +87,8 @@ def main(argv=None) -> int:
         print(f"softgl trace: {e}", file=sys.stderr)
         return 1
     t_parse = time.perf_counter() - t0
+    for w in scene.description.warnings:
+        print(f"softgl trace: warning: {w}", file=sys.stderr)
     try:
         image = scene.render(args.width, args.height, threads=args.threads, accel=args.accel,
                              antialias=args.antialias, aa_threshold=args.aa_threshold,

@@ -1410,6 +1410,10 @@ class Parser:
             elif tok[0] == IDENT and tok[1] == "inside_vector":
                 self.next()
                 pv()
+                line, col = self.frames[-1].source.position(tok[2])
+                self.scene.warnings.append(
+                    f"{self.frames[-1].source.filename}:{line}:{col}: inside_vector ignored: "
+                    "meshes have no inside in softgl (CSG treats them as surfaces)")
             else:
                 break
         if not verts:

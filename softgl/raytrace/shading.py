@@ -360,16 +360,20 @@ def _perturb(ti, tf, perm, t, nx, ny, nz, px, py, pz):
 
 @jit
 def _transmitted_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints,
-                        O, Ld, depth, col, iw, stats):
+                        O, Ld, depth, col, first, iw, stats):
     """Light colour ``col`` arriving at O from distance ``depth`` along unit Ld, filtered
-    (not bent) by the transparent objects on the way; black if something opaque blocks."""
+    (not bent) by the transparent objects on the way; black if something opaque blocks.
+    ``first`` = (t, prim, code) is the caller's query result from O."""
     ox, oy, oz = O
     lx, ly, lz = Ld
     cr, cg, cb = col
-    for _ in range(64):
-        stats[ST_SHADOW] += 1
-        t, p, hcode = query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, (ox, oy, oz), Ld,
-                            SHADOW_TOLERANCE, depth - SHADOW_TOLERANCE, True, iw, stats)
+    for step in range(64):
+        if step == 0:
+            t, p, hcode = first
+        else:
+            stats[ST_SHADOW] += 1
+            t, p, hcode = query(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, (ox, oy, oz), Ld,
+                                SHADOW_TOLERANCE, depth - SHADOW_TOLERANCE, True, iw, stats)
         if p < 0:
             return cr, cg, cb
         if hcode == -2:
@@ -449,9 +453,8 @@ def _point_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, g
         if pi[p, 4] < 0:     # CSG members are not cached (a hit may not be a surface)
             iw[slot] = p
         return 0.0, 0.0, 0.0
-    stats[ST_SHADOW] -= 1
     return _transmitted_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints,
-                               P, Ld, depth, col, iw, stats)
+                               P, Ld, depth, col, (t, p, hcode), iw, stats)
 
 
 @jit
