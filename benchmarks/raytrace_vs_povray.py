@@ -65,7 +65,9 @@ def cold(name):
     env = dict(os.environ, PYTHONPATH=ROOT)
     path = os.path.join(SCENES, name + ".pov")
     out = {}
-    for label, extra in (("warm cache", {}), ("empty cache", {"NUMBA_CACHE_DIR": tempfile.mkdtemp()})):
+    empty = tempfile.mkdtemp()
+    for label, extra in (("warm cache", {}),
+                         ("empty cache", {"SOFTGL_CACHE_DIR": empty, "NUMBA_CACHE_DIR": empty})):
         p = subprocess.run([sys.executable, "-c", COLD_SNIPPET, path], env=dict(env, **extra),
                            capture_output=True, text=True, check=True)
         out[label] = [float(x) for x in p.stdout.split()]
