@@ -11,6 +11,8 @@ display list being compiled).
 The functions here are the GL entry points themselves (softgl.GL re-exports them): they
 have no arguments to validate, and an extra call level would cost a third of their time.
 """
+import array
+
 import numpy as np
 
 from softgl.engine import context as _cx
@@ -169,8 +171,15 @@ def _stream(values, at, n, k, dtype=np.float32):
     draw time (vertices before the first change), which `resolve` fills in."""
     if not at:
         return None
-    vals = np.asarray(values, dtype).reshape(-1, k)
-    where = np.asarray(at, np.int64) // 3            # vertex index each value applies from
+    if dtype is np.float32:
+        try:
+            vals = np.frombuffer(array.array("d", values), np.float64).astype(np.float32)
+        except (TypeError, OverflowError):
+            vals = np.asarray(values, dtype)
+        vals = vals.reshape(-1, k)
+    else:
+        vals = np.asarray(values, dtype).reshape(-1, k)
+    where = np.frombuffer(array.array("q", at), np.int64) // 3   # vertex each value applies from
     table = np.vstack([np.zeros((1, k), dtype), vals])
     if len(where) == n and where[0] == 0 and (n == 1 or (np.diff(where) == 1).all()):
         return table, None                           # one value per vertex: table[1:]
@@ -197,8 +206,9 @@ def end():
     global in_begin
     in_begin = False
     try:
-        pos3 = np.asarray(_pos, np.float64)
-    except (TypeError, ValueError) as exc:
+        # array.array converts a list of floats faster than np.asarray
+        pos3 = np.frombuffer(array.array("d", _pos), np.float64)
+    except (TypeError, ValueError, OverflowError) as exc:
         reset()
         raise TypeError("glVertex got a non-numeric coordinate: %s" % exc) from None
     n = len(pos3) // 3
