@@ -40,6 +40,7 @@ _timer_seq = 0
 _leave = False
 _virtual_ms = None        # virtual clock of headless runs (None: real time)
 _modifiers = 0
+_screen = (1920, 1080, 508, 286)   # width, height in pixels and mm (tkwindow: the real one)
 
 config = {"frames": None, "output": None, "size": None, "fps": None, "backend": None,
           "sink": None, "events": None}
@@ -116,6 +117,7 @@ class Window:
         self.menus = {}          # button -> menu id
         self.frame_index = 0
         self.presenter = None    # set by the main loop (headless sink or Tk window)
+        self.fullscreen = False  # glutFullScreen (shown by tkwindow)
 
     @property
     def width(self):
@@ -293,15 +295,17 @@ def glutPositionWindow(x, y):
 
 
 def glutFullScreen():
-    """Headless: the window keeps its size (a screen has no size here)."""
+    """The whole screen in a Tk window; headless the window keeps its size."""
+    _need_window("glutFullScreen").fullscreen = True
 
 
 def glutLeaveFullScreen():
-    """Accepted."""
+    _need_window("glutLeaveFullScreen").fullscreen = False
 
 
 def glutFullScreenToggle():
-    """Accepted."""
+    w = _need_window("glutFullScreenToggle")
+    w.fullscreen = not w.fullscreen
 
 
 def glutShowWindow():
@@ -427,13 +431,13 @@ def glutGet(state):
     if s == G.GLUT_INIT_DISPLAY_MODE:
         return _display_mode
     if s == G.GLUT_SCREEN_WIDTH:
-        return 1920
+        return _screen[0]
     if s == G.GLUT_SCREEN_HEIGHT:
-        return 1080
+        return _screen[1]
     if s == G.GLUT_SCREEN_WIDTH_MM:
-        return 508
+        return _screen[2]
     if s == G.GLUT_SCREEN_HEIGHT_MM:
-        return 286
+        return _screen[3]
     if s == G.GLUT_DISPLAY_MODE_POSSIBLE:
         return 1
     if s == G.GLUT_VERSION:
@@ -557,10 +561,10 @@ def _fire_timers():
 def _display(w, presenter):
     w.captured = None
     w.swapped = False
+    w.redisplay = False          # before the callback: a glutPostRedisplay in it holds
     _call(w, "display")
     image = w.captured if w.swapped and w.captured is not None else w.front_image()
     presenter.emit(w, image)
-    w.redisplay = False
 
 
 def _use_tk():
@@ -622,6 +626,10 @@ def glutMainLoop():
 def glutMainLoopEvent():
     """One round of the loop (freeglut): due timers, idle, and a pending redisplay."""
     global _virtual_ms
+    if _use_tk():
+        from softgl.GLUT import tkwindow
+        tkwindow.main_loop_event(sys.modules[__name__])
+        return
     presenter = HeadlessPresenter("-", None)
     _fire_timers()
     for w in list(_windows.values()):
