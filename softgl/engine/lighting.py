@@ -35,8 +35,6 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from softgl.GL import constants as C
-
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
 # ---- one enabled light, packed (float32, LIGHT_SIZE values)
@@ -77,6 +75,10 @@ SEPARATE_SPECULAR = 4
 NORMALIZE = 8
 RESCALE_NORMAL = 16
 PHONG_REFLECTION = 32    # specular (R.V)^s instead of Blinn's (n.h)^s
+
+# imported after the layout constants above: engine/phong.py reads them at import time,
+# which can happen while softgl.GL (imported here) is still being initialised
+from softgl.GL import constants as C  # noqa: E402
 
 _CM_BITS = {C.GL_AMBIENT: CM_AMBIENT, C.GL_DIFFUSE: CM_DIFFUSE, C.GL_SPECULAR: CM_SPECULAR,
             C.GL_EMISSION: CM_EMISSION, C.GL_AMBIENT_AND_DIFFUSE: CM_AMBIENT | CM_DIFFUSE}
