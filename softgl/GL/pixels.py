@@ -251,10 +251,12 @@ def _raster_varyings(ctx):
 _NO_ZIMAGE = np.zeros((1, 1), np.uint32)
 
 
-def _draw_fragments(ctx, rows, src_rows, cols, src_cols, image, const_rgba, z, zimage=None):
+def _draw_fragments(ctx, rows, src_rows, cols, src_cols, image, const_rgba, z, zimage=None,
+                    op="glDrawPixels"):
     """Fragments of a pixel rectangle through the fragment pipeline (see PX.draw_rect)."""
     layout, var = _raster_varyings(ctx)
     setup = pipeline.RasterSetup(ctx, layout)
+    setup.raster_call("pixel")
     z24 = np.uint32(min(1.0, max(0.0, z)) * FB.DEPTH_MAX + 0.5)
     const = const_rgba is not None
     crgba = np.asarray(const_rgba if const else var[:4], np.float32)
@@ -262,6 +264,7 @@ def _draw_fragments(ctx, rows, src_rows, cols, src_cols, image, const_rgba, z, z
                  src_cols.astype(np.int64), image, z24,
                  _NO_ZIMAGE if zimage is None else zimage, zimage is not None, var, const,
                  crgba, *setup.target, setup.fsi, setup.fsf, setup.stipple, *setup.tex_args)
+    setup.inspect(ctx, op)
 
 
 def _non_render_pixels(ctx, token):
@@ -301,7 +304,8 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
         if ck.any() and rk.any():
             image = bits.astype(np.float32)[:, :, None]
             _draw_fragments(ctx, rows[rk], np.nonzero(rk)[0], cols[ck], np.nonzero(ck)[0],
-                            np.ascontiguousarray(image), st.raster_color, st.raster_pos[2])
+                            np.ascontiguousarray(image), st.raster_color, st.raster_pos[2],
+                            op="glBitmap")
     st.raster_pos = [st.raster_pos[0] + float(xmove), st.raster_pos[1] + float(ymove),
                      st.raster_pos[2], st.raster_pos[3]]
 

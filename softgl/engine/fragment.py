@@ -16,6 +16,7 @@ from softgl.engine import blend as B
 from softgl.engine import fog as FOG
 from softgl.engine import fragment_state as F
 from softgl.engine import fragment_tests as T
+from softgl.engine import inspector as INS
 from softgl.engine import phong as PH
 from softgl.engine import texture as TEX
 from softgl.engine.framebuffer import DEPTH_MAX
@@ -46,6 +47,11 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
     cov: float32 coverage, used when use_cov."""
     if n <= 0:
         return
+    # the inspector's watched pixel (softgl.inspect): -1 unless this span holds it
+    wi = INS.watched_index(fsi, y, x0, n, mask)
+    wk = -1
+    if wi >= 0:
+        wk = INS.begin(fsi, fsf, wi, y, x0, z, colors, depth, stencil, draw_bufs, use_cov, cov)
     # polygon stipple (§3.5.2): a 32x32 pattern anchored at the window origin
     if is_polygon and fsi[F.POLYGON_STIPPLE]:
         srow = (y % 32) * 4
@@ -53,10 +59,12 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
             xs = (x0 + i) % 32
             if not (stipple[srow + (xs >> 3)] >> (7 - (xs & 7))) & 1:
                 mask[i] = 0
+        if wi >= 0:
+            INS.note(fsi, wk, mask[wi] != 0, INS.STIPPLE)
     units = fsi[F.TEXTURE_UNITS_ON]
     shading_needed = (units != 0 or fsi[F.COLOR_SUM] != 0 or fsi[F.FOG] != 0 or use_cov
                       or fsi[F.PHONG_SLOT] != 0)
-    if const_color and fsi[F.SIMPLE_WRITE] and not shading_needed:
+    if const_color and fsi[F.SIMPLE_WRITE] and not shading_needed and wi < 0:
         # fastest path: flat colour, no per-fragment colour work, plain tests
         if fsi[F.DEPTH_TEST]:
             T.depth_test(depth[y], x0, n, z, mask, fsi[F.DEPTH_FUNC], fsi[F.DEPTH_WRITE] != 0)
@@ -89,15 +97,23 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
     if use_cov:
         for i in range(n):
             rgba[3, i] *= cov[i]
+    if wi >= 0:
+        INS.note_color(fsf, wk, rgba, wi)
     # alpha test (§4.1.4)
     if fsi[F.ALPHA_TEST]:
         T.alpha_test(n, rgba[3], mask, fsi[F.ALPHA_FUNC], fsf[F.ALPHA_REF])
+        if wi >= 0:
+            INS.note(fsi, wk, mask[wi] != 0, INS.ALPHA)
     # stencil and depth tests (§4.1.5, §4.1.6)
     if fsi[F.STENCIL_TEST]:
         T.stencil_depth_test(stencil[y], depth[y], x0, n, z, mask, fsi)
     elif fsi[F.DEPTH_TEST]:
         T.depth_test(depth[y], x0, n, z, mask, fsi[F.DEPTH_FUNC], fsi[F.DEPTH_WRITE] != 0)
+    if wi >= 0:
+        INS.note_stencil_depth(fsi, wk, mask[wi] != 0)
     if not fsi[F.ANY_COLOR_WRITE]:
+        if wi >= 0:
+            INS.end(fsi, fsf, wk, y, x0 + wi, colors, depth, stencil, draw_bufs, False)
         return
     # blending or logic op, dithering (identity for RGBA8), colour mask, write (§4.1.7-§4.2.2)
     if fsi[F.SIMPLE_WRITE]:
@@ -107,6 +123,8 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
     else:
         for k in range(draw_bufs.shape[0]):
             B.blend_logic_write(colors[draw_bufs[k], y], x0, n, rgba, mask, fsi, fsf)
+    if wi >= 0:
+        INS.end(fsi, fsf, wk, y, x0 + wi, colors, depth, stencil, draw_bufs, True)
 
 
 @njit(inline="always", **_JIT)
@@ -115,7 +133,8 @@ def constant_path(fsi, is_polygon):
     and the write (shade_constant_span then does the whole pipeline)."""
     return (fsi[F.SIMPLE_WRITE] != 0 and fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0
             and fsi[F.FOG] == 0 and fsi[F.PHONG_SLOT] == 0
-            and not (is_polygon and fsi[F.POLYGON_STIPPLE]))
+            and not (is_polygon and fsi[F.POLYGON_STIPPLE])
+            and fsi.shape[0] <= F.FSI_SIZE)          # no pixel watched (engine/inspector.py)
 
 
 @njit(inline="always", **_JIT)

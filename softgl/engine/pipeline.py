@@ -12,9 +12,11 @@ display lists alike.
 import numpy as np
 
 from softgl.GL import constants as C
+from softgl.engine import antialias as AA
 from softgl.engine import assembly
 from softgl.engine import clip as CL
 from softgl.engine import fragment_state
+from softgl.engine import inspector
 from softgl.engine import selection
 from softgl.engine import texture_units
 from softgl.engine import vertex
@@ -56,6 +58,17 @@ class RasterSetup:
                        np.array(bufs or [0], np.int64))
         self.stipple = np.frombuffer(ctx.state.polygon_stipple, np.uint8).copy()
         self.tex_args = texture_units.kernel_arguments(ctx, layout, self.fsi)
+        # room for the inspector's records while a pixel is watched (softgl.inspect)
+        self.fsi, self.fsf = inspector.extend(ctx, self.fsi, self.fsf)
+        self.calls = inspector.CallMaps()
+
+    def raster_call(self, kind, prim_map=None):
+        """Tell the inspector which primitives the next rasterizer call draws."""
+        inspector.raster_call(self.fsi, self.calls, kind, prim_map)
+
+    def inspect(self, ctx, mode):
+        """After the draw: the watched pixel's records (no-op when none is watched)."""
+        inspector.collect(ctx, self.fsi, self.fsf, self.calls, mode)
 
 
 def draw(ctx, mode, batch, indices=None):
@@ -87,6 +100,7 @@ def draw(ctx, mode, batch, indices=None):
             prim.edges = idx[prim.edges]
             prim.corners = idx[prim.corners]
         _draw_polygons(ctx, mode, vout, prim, setup)
+    setup.inspect(ctx, mode)
 
 
 # ---------------------------------------------------------------------------- points
@@ -94,11 +108,24 @@ def _draw_points(ctx, vout, pts, setup):
     st = ctx.state
     d = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
     codes = CL.outcodes(d)
-    pts = pts[codes[pts] == 0]
+    keep = codes[pts] == 0
+    pts = pts[keep]
     if pts.size == 0:
         return
     win = CL.window_coordinates(vout.clip, st.viewport, st.depth_range)
-    RP.draw_points(setup.target, win, vout.var, pts, _point_size(ctx), 0.0, setup.fsi,
+    _raster_points(ctx, win, vout.var, pts, setup, np.nonzero(keep)[0])
+
+
+def _raster_points(ctx, win, var, pts, setup, prim_map):
+    """Aliased squares, or with GL_POINT_SMOOTH discs (engine/antialias.py)."""
+    st = ctx.state
+    setup.raster_call("point", prim_map)
+    if st.enabled[C.GL_POINT_SMOOTH]:
+        area = st.hints[C.GL_POINT_SMOOTH_HINT] == C.GL_NICEST
+        AA.draw_smooth_points(setup.target, win, var, pts, max(_point_size(ctx), 1.0), 0.0,
+                              area, setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
+        return
+    RP.draw_points(setup.target, win, var, pts, _point_size(ctx), 0.0, setup.fsi,
                    setup.fsf, setup.stipple, setup.tex_args)
 
 
@@ -110,7 +137,7 @@ def _point_size(ctx):
 
 # ---------------------------------------------------------------------------- lines
 def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=None,
-                   win_z_offset=None):
+                   win_z_offset=None, prim_of=None):
     st = ctx.state
     d = CL.plane_distances(clipc, eye, user_clip_planes(ctx))
     codes = CL.outcodes(d)
@@ -133,7 +160,26 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
             int(st.line_stipple_pattern), max(1, int(st.line_stipple_repeat)), flat_colors)
         flat_colors = False              # the pieces carry their provoking colour
         lprov = segs2[:, 1].copy()
+        prim_of = None                   # (the pieces do not say which segment they cut)
+        kind = "line piece"
+    else:
+        kind = "line"
+        prim_of = src if prim_of is None else np.asarray(prim_of)[src]
     width = min(max(st.line_width, 1.0), 255.0)
+    if st.enabled[C.GL_LINE_SMOOTH]:
+        setup.raster_call(kind, prim_of)
+        AA.draw_smooth_lines(setup.target, win, var, segs2,
+                             np.full(segs2.shape[0], bool(flat_colors)), lprov, width,
+                             setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
+        return
+    if prim_of is not None and setup.fsi.shape[0] > fragment_state.FSI_SIZE:
+        # (inspector) line_quads makes a quad of each segment it keeps: finite, length > 0
+        a = win[segs2[:, 0], :2].astype(np.float32)
+        b = win[segs2[:, 1], :2].astype(np.float32)
+        with np.errstate(all="ignore"):
+            ok = np.isfinite(a).all(1) & np.isfinite(b).all(1) & (a != b).any(1)
+        prim_of = np.asarray(prim_of)[ok]
+    setup.raster_call(kind, prim_of)
     qwin, qvar, qtris = LS.line_quads(win, var, segs2, width, ctx.framebuffer.height,
                                       flat_colors, lprov)
     if qtris.shape[0] == 0:
@@ -196,9 +242,17 @@ def _draw_polygons(ctx, mode, vout, prim, setup):
         offset = (0.0, 0.0)
         if en[C.GL_POLYGON_OFFSET_FILL]:
             offset = (st.polygon_offset_factor, st.polygon_offset_units)
-        RT.draw_triangles(setup.target, win, var, back if two else np.zeros((1, 4), np.float32),
-                          t.astype(np.int32), tflags, tprov.astype(np.int32), offset,
-                          setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
+        setup.raster_call("triangle", tp)
+        if en[C.GL_POLYGON_SMOOTH] and st.hints[C.GL_POLYGON_SMOOTH_HINT] == C.GL_NICEST:
+            AA.draw_smooth_triangles(setup.target, win, var,
+                                     back if two else np.zeros((1, 4), np.float32), t,
+                                     tflags, tprov, offset, setup.fsi, setup.fsf,
+                                     setup.stipple, setup.tex_args)
+        else:
+            RT.draw_triangles(setup.target, win, var,
+                              back if two else np.zeros((1, 4), np.float32),
+                              t.astype(np.int32), tflags, tprov.astype(np.int32), offset,
+                              setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
     # outlined and point polygons: their boundary edges / corners, as lines and points
     line_poly = visible & (mode_of == C.GL_LINE)
     point_poly = visible & (mode_of == C.GL_POINT)
@@ -271,7 +325,7 @@ def _draw_polygon_outlines(ctx, vout, prim, win, front, flat, line_poly, point_p
         if len(ep):
             resets[1:] = ep[1:] != ep[:-1]          # the stipple runs around each polygon
         _draw_segments(ctx, vout, segs, segs[:, 1], resets, setup, var, clipc, eye,
-                       flat=False, win_z_offset=zoff)
+                       flat=False, win_z_offset=zoff, prim_of=ep)
     if point_poly.any():
         sel = point_poly[prim.edge_polygon] & edge_ok
         rows = prim.corners[sel]
@@ -284,5 +338,4 @@ def _draw_polygon_outlines(ctx, vout, prim, win, front, flat, line_poly, point_p
         pwin = CL.window_coordinates(clipc, st.viewport, st.depth_range)
         pwin[:, 2] += _polygon_depth_offsets(ctx, prim, win, en[C.GL_POLYGON_OFFSET_POINT])[pol]
         pts = np.nonzero(inside)[0].astype(np.int64)
-        RP.draw_points(setup.target, pwin, var, pts, _point_size(ctx), 0.0, setup.fsi,
-                       setup.fsf, setup.stipple, setup.tex_args)
+        _raster_points(ctx, pwin, var, pts, setup, pol[pts])

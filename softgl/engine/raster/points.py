@@ -11,6 +11,7 @@ from numba import njit, prange
 
 from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
+from softgl.engine import inspector as INS
 from softgl.engine.framebuffer import DEPTH_MAX
 
 BAND_HEIGHT = 16
@@ -61,7 +62,10 @@ def raster_point_band(band, band_height, offsets, ids, win, var, pts, size, zoff
     mask = np.empty(wi, np.uint8)
     cov = np.ones(wi, np.float32)
     const_rgba = np.zeros(4, np.float32)
+    watching = INS.watching_rows(fsi, row0, row1)       # the inspector's pixel is here
     for j in range(offsets[band], offsets[band + 1]):
+        if watching:
+            INS.set_primitive(fsi, ids[j])
         v = pts[ids[j]]
         x, y = win[v, 0], win[v, 1]
         cx0 = np.int64(math.floor(x - (wi - 1) / 2.0))

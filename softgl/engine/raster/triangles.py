@@ -23,6 +23,7 @@ from numba import njit, prange
 
 from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
+from softgl.engine import inspector as INS
 from softgl.engine.framebuffer import DEPTH_MAX
 
 SUBPIXEL_BITS = 8
@@ -144,8 +145,11 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     esr = np.empty(4, np.int64)
     nb = back.shape[1]
     need_planes = fsi[F.TEXTURE_UNITS_ON] != 0
+    watching = INS.watching_rows(fsi, row0, row1)       # the inspector's pixel is here
     for j in range(offsets[band], offsets[band + 1]):
         t = ids[j]
+        if watching:
+            INS.set_primitive(fsi, t)
         for e in range(NV):
             vi[e] = prims[t, e]
             X[e] = snap(win[vi[e], 0])
