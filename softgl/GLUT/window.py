@@ -10,7 +10,11 @@ in a Tk window and delivers keyboard and mouse events.
 Settings for headless runs come from `configure()` (the launcher uses it) or from the
 environment: SOFTGL_FRAMES (default 1), SOFTGL_OUTPUT (default frame%03d.png; "-" for
 no files), SOFTGL_SIZE (WxH, overrides the window size), SOFTGL_FPS (30),
-SOFTGL_WINDOW (tk or headless; default tk when $DISPLAY is set and tkinter works).
+SOFTGL_WINDOW (tk or headless; default tk when $DISPLAY is set and tkinter works),
+SOFTGL_STEREO (what a GLUT_STEREO window's frames become: "pair" (default) writes
+frame000-left.png and frame000-right.png, "anaglyph" one red/cyan anaglyph (red from the
+left eye, green and blue from the right), "anaglyph-color" its colour-keeping variant,
+"anaglyph-green" red/green glasses, "left" or "right" one eye).
 """
 import os
 import sys
@@ -43,14 +47,23 @@ _modifiers = 0
 _screen = (1920, 1080, 508, 286)   # width, height in pixels and mm (tkwindow: the real one)
 
 config = {"frames": None, "output": None, "size": None, "fps": None, "backend": None,
-          "sink": None, "events": None}
+          "sink": None, "events": None, "stereo": None, "after_frame": None,
+          "on_window": None}
+STEREO_MODES = ("pair", "left", "right", "anaglyph", "anaglyph-color", "anaglyph-green")
+_ANAGLYPHS = {"anaglyph": "red-cyan", "anaglyph-color": "red-cyan-color",
+              "anaglyph-green": "red-green"}
 
 
 def configure(frames=None, output=None, size=None, fps=None, backend=None, sink=None,
-              events=None):
-    """Settings of headless runs (see the module docstring); None keeps the default."""
+              events=None, stereo=None, after_frame=None, on_window=None):
+    """Settings of headless runs (see the module docstring); None keeps the default.
+    after_frame(window, index) is called after each frame is presented, on_window(window)
+    when a window has been created."""
+    if stereo is not None and stereo not in STEREO_MODES:
+        raise ValueError("stereo must be one of %s, not %r" % (", ".join(STEREO_MODES), stereo))
     config.update(frames=frames, output=output, size=size, fps=fps, backend=backend,
-                  sink=sink, events=events)
+                  sink=sink, events=events, stereo=stereo, after_frame=after_frame,
+                  on_window=on_window)
 
 
 def reset():
@@ -134,14 +147,14 @@ class Window:
             fb.resize(width, height)
         self.reshaped = False
 
-    def front_image(self):
-        """The front-left colour buffer as (H, W, 4) uint8, top row first."""
+    def front_image(self, right=False):
+        """The front-left (or front-right) colour buffer as (H, W, 4) uint8, top row first."""
         fb = self.context.framebuffer
-        return fb.image(fb.slot_index[0])[::-1].copy()
+        return fb.image(fb.slot_index[2 if right else 0])[::-1].copy()
 
-    def back_image(self):
+    def back_image(self, right=False):
         fb = self.context.framebuffer
-        slot = 1 if fb.double else 0
+        slot = (1 if fb.double else 0) + (2 if right else 0)
         return fb.image(fb.slot_index[slot])[::-1].copy()
 
     def swap(self):
@@ -235,6 +248,9 @@ def glutCreateWindow(title):
     _next_id += 1
     _current = w
     _cx.make_current(w.context)
+    hook = config.get("on_window")
+    if hook is not None:
+        hook(w)
     return w.id
 
 
@@ -350,7 +366,10 @@ def glutSwapBuffers():
     w = _need_window("glutSwapBuffers")
     w.swapped = True
     if w.presenter is not None:
-        w.presenter.frame(w, w.back_image() if w.context.framebuffer.double else w.front_image())
+        fb = w.context.framebuffer
+        w.presenter.frame(w, w.back_image() if fb.double else w.front_image())
+        if fb.stereo:
+            w.captured_right = w.back_image(True) if fb.double else w.front_image(True)
     w.swap()
 
 
@@ -522,14 +541,36 @@ class HeadlessPresenter:
     def frame(self, window, image):
         window.captured = image
 
-    def emit(self, window, image):
+    def emit(self, window, image, right=None):
+        """Present a frame; right: the right eye's image of a stereo window (see
+        SOFTGL_STEREO for what becomes of the pair)."""
+        views = [("", image)]
+        if right is not None:
+            mode = _setting("stereo", "SOFTGL_STEREO", "pair", str)
+            if mode in _ANAGLYPHS:
+                views = [("", stereo_anaglyph(image, right, _ANAGLYPHS[mode]))]
+            elif mode == "right":
+                views = [("", right)]
+            elif mode == "pair":
+                views = [("-left", image), ("-right", right)]
         if self.sink is not None:
-            self.sink(window, image)
+            self.sink(window, *[v for _, v in views])
         elif self.output and self.output != "-":
-            path = self.output % self.count if "%" in self.output else self.output
             from PIL import Image
-            Image.fromarray(np.ascontiguousarray(image[:, :, :3])).save(path)
+            path = self.output % self.count if "%" in self.output else self.output
+            for suffix, view in views:
+                root, ext = os.path.splitext(path)
+                Image.fromarray(np.ascontiguousarray(view[:, :, :3])).save(root + suffix + ext)
         self.count += 1
+
+
+def stereo_anaglyph(left, right, mode="red-cyan"):
+    """An anaglyph (H, W, 4) uint8 of a stereo pair of frames (softgl.color.anaglyph)."""
+    from softgl.color.anaglyph import make_anaglyph
+    rgb = make_anaglyph(left[:, :, :3], right[:, :, :3], mode)
+    out = np.full(left.shape[:2] + (4,), 255, np.uint8)
+    out[:, :, :3] = np.floor(np.clip(rgb, 0.0, 1.0) * 255.0 + 0.5)
+    return out
 
 
 def _call(w, name, *args):
@@ -560,11 +601,24 @@ def _fire_timers():
 
 def _display(w, presenter):
     w.captured = None
+    w.captured_right = None
     w.swapped = False
     w.redisplay = False          # before the callback: a glutPostRedisplay in it holds
+    from softgl.engine import inspector
+    watch = inspector.watch_of(w.context)
+    if watch is not None:        # the pipeline inspector's history starts a new frame
+        watch.new_frame()
     _call(w, "display")
-    image = w.captured if w.swapped and w.captured is not None else w.front_image()
-    presenter.emit(w, image)
+    swapped = w.swapped and w.captured is not None
+    image = w.captured if swapped else w.front_image()
+    if w.context.framebuffer.stereo and isinstance(presenter, HeadlessPresenter):
+        right = w.captured_right if swapped else w.front_image(True)
+        presenter.emit(w, image, right)
+    else:
+        presenter.emit(w, image)
+    hook = config.get("after_frame")
+    if hook is not None:
+        hook(w, presenter.count - 1)
 
 
 def _use_tk():
