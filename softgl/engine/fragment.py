@@ -34,6 +34,16 @@ def fill_constant_color(n, rgba, r, g, b, a):
 
 
 @njit(inline="always", **_JIT)
+def count_samples(fsi, y, n, mask):
+    """Occlusion queries: add the live fragments of a span to its row's counter."""
+    c = 0
+    for i in range(n):
+        if mask[i] != 0:
+            c += 1
+    fsi[fsi[F.SAMPLE_COUNTER] + y] += c
+
+
+@njit(inline="always", **_JIT)
 def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, const_rgba,
                is_polygon, colors, colors32, depth, stencil, draw_bufs, fsi, fsf,
                stipple, tex_images, tex_desc, tex_params):
@@ -68,6 +78,8 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
         # fastest path: flat colour, no per-fragment colour work, plain tests
         if fsi[F.DEPTH_TEST]:
             T.depth_test(depth[y], x0, n, z, mask, fsi[F.DEPTH_FUNC], fsi[F.DEPTH_WRITE] != 0)
+        if fsi[F.SAMPLE_COUNTER]:
+            count_samples(fsi, y, n, mask)
         if fsi[F.ANY_COLOR_WRITE]:
             a = 255 if fsi[F.ALPHA_BITS] == 0 else B.to_unorm8(const_rgba[3])
             packed = B.pack_rgba8(B.to_unorm8(const_rgba[0]), B.to_unorm8(const_rgba[1]),
@@ -111,6 +123,8 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
         T.depth_test(depth[y], x0, n, z, mask, fsi[F.DEPTH_FUNC], fsi[F.DEPTH_WRITE] != 0)
     if wi >= 0:
         INS.note_stencil_depth(fsi, wk, mask[wi] != 0)
+    if fsi[F.SAMPLE_COUNTER]:
+        count_samples(fsi, y, n, mask)
     if not fsi[F.ANY_COLOR_WRITE]:
         if wi >= 0:
             INS.end(fsi, fsf, wk, y, x0 + wi, colors, depth, stencil, draw_bufs, False)
@@ -133,7 +147,7 @@ def constant_path(fsi, is_polygon):
     and the write (shade_constant_span then does the whole pipeline)."""
     return (fsi[F.SIMPLE_WRITE] != 0 and fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0
             and fsi[F.FOG] == 0 and fsi[F.PHONG_SLOT] == 0
-            and not (is_polygon and fsi[F.POLYGON_STIPPLE])
+            and not (is_polygon and fsi[F.POLYGON_STIPPLE]) and fsi[F.SAMPLE_COUNTER] == 0
             and fsi.shape[0] <= F.FSI_SIZE)          # no pixel watched (engine/inspector.py)
 
 

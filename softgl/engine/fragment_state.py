@@ -33,6 +33,8 @@ TEX_SLOT0 = 41                 # varying slot of unit 0's (s, t, r, q); unit u a
 # per-fragment Phong shading (engine/phong.py): first varying slot (0: off), lights, mode
 # bits and colour-material bits (front | back << 4) of engine/lighting.py
 PHONG_SLOT, PHONG_LIGHTS, PHONG_MODE, PHONG_COLOR_MATERIAL = 56, 57, 58, 59
+# occlusion queries (engine/queries.py): index in fsi of the per-row sample counters, 0: off
+SAMPLE_COUNTER = 60
 FSI_SIZE = 64
 
 # ---- float state (fsf)

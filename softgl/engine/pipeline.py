@@ -17,6 +17,7 @@ from softgl.engine import assembly
 from softgl.engine import clip as CL
 from softgl.engine import fragment_state
 from softgl.engine import inspector
+from softgl.engine import queries
 from softgl.engine import selection
 from softgl.engine import texture_units
 from softgl.engine import vertex
@@ -60,6 +61,8 @@ class RasterSetup:
         self.tex_args = texture_units.kernel_arguments(ctx, layout, self.fsi)
         # room for the inspector's records while a pixel is watched (softgl.inspect)
         self.fsi, self.fsf = inspector.extend(ctx, self.fsi, self.fsf)
+        # per-row sample counters while an occlusion query is active (engine/queries.py)
+        self.fsi = queries.extend(ctx, self.fsi)
         self.calls = inspector.CallMaps()
 
     def raster_call(self, kind, prim_map=None):
