@@ -1,7 +1,4 @@
 """POV-Ray SDL subset: tokenizer, expressions, directives, errors with positions."""
-import math
-import os
-
 import numpy as np
 import pytest
 

@@ -18,8 +18,8 @@ import math
 import numpy as np
 
 from . import model as M
-from .accel import C_KIDS, C_NKIDS, C_PARENT, C_PRIM, C_START, C_TYPE, CSG_INTERSECTION, \
-    CSG_LEAF, CSG_MERGE, CSG_UNION, build_bvh, build_grid
+from .accel import C_PARENT, C_PRIM, C_TYPE, CSG_INTERSECTION, CSG_LEAF, CSG_MERGE, \
+    CSG_UNION, build_bvh, build_grid
 from .geometry import BOX, CONE, CYLINDER, DISC, HAS_XFORM, INVERSE, MAYBE_TRANSPARENT, \
     NO_SHADOW, OPEN, PLANE, PRIM_F_WIDTH, SMOOTH_TRIANGLE, SPHERE, TORUS, TRIANGLE, XF
 from . import shading as SH

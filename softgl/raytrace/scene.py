@@ -1,7 +1,6 @@
 """The Scene object: a parsed scene, flattened once, rendered as often as wanted."""
 from __future__ import annotations
 
-import math
 import os
 import time
 from dataclasses import dataclass, field

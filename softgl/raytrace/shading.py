@@ -18,7 +18,7 @@ from numba import njit
 
 from .accel import (IW_CACHE, IW_CURL, IW_REG, ST_CAMERA, ST_REFLECT, ST_REFRACT, ST_SHADOW,
                     ST_SHADOW_CACHE, ST_TIR, ST_TRANSMIT, query)
-from .geometry import INF, INVERSE, MAYBE_TRANSPARENT, nearest_hit, prim_normal
+from .geometry import INF, INVERSE, nearest_hit, prim_normal
 
 jit = njit(cache=True, error_model="numpy", nogil=True)
 # functions that take the scene's arrays are inlined at Numba IR level: a call copies
