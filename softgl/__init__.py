@@ -42,3 +42,17 @@ def set_phong_shading(enabled=True, reflection="blinn"):
     "phong" (Phong's (R.V)^s).  The same as glEnable(softgl.GL.SOFTGL_PHONG_SHADING)."""
     from softgl.engine import phong
     phong.set_phong_shading(enabled, reflection)
+
+
+def set_bump_map(source, scale=0.05, unit=0, wrap="repeat"):
+    """softgl extension: bump mapping (§6.4) for the current context.  source: a 2-D array
+    of heights (row 0 at t = 0) or the name of a GL_TEXTURE_2D texture (its luminance is
+    the height); None switches bump mapping off.  The height field, addressed by texture
+    unit `unit`'s coordinates, perturbs the normals of lit smooth-shaded primitives, which
+    are then lit per fragment; scale is the eye-space height of the value 1; wrap
+    "repeat" or "clamp" (arrays; a texture's own wrap modes apply).  See engine/bump.py."""
+    from softgl.engine import bump
+    bump.set_bump_map(source, scale, unit, wrap)
+
+
+from softgl import textures  # noqa: E402,F401  (procedural 3D textures, load_texture)

@@ -1,6 +1,6 @@
 """The fragment pipeline: one function that fixes the order of §3.8-§4.1 for a span.
 
-    polygon stipple -> [Phong shading] -> texturing -> colour sum -> fog -> coverage (AA)
+    polygon stipple -> [bump mapping -> Phong shading] -> texturing -> colour sum -> fog -> coverage (AA)
     -> [scissor: the rasterizers clip spans to the scissor box]
     -> alpha test -> stencil test -> depth test -> blending | logic op -> dither
     -> colour mask -> write to every draw buffer
@@ -13,6 +13,7 @@ import numpy as np
 from numba import njit
 
 from softgl.engine import blend as B
+from softgl.engine import bump as BUMP
 from softgl.engine import fog as FOG
 from softgl.engine import fragment_state as F
 from softgl.engine import fragment_tests as T
@@ -91,6 +92,8 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
         fill_constant_color(n, rgba, const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3])
     # per-fragment lighting (softgl's Phong shading): the colour from the lighting equation
     if fsi[F.PHONG_SLOT] != 0:
+        if fsi[F.BUMP_MAP] != 0:          # bump mapping (softgl): perturbed normals first
+            BUMP.perturb_normals(n, var, planes, mask, fsi, fsf)
         PH.shade_fragments(n, rgba, var, mask, fsi, fsf)
     # texturing (§3.8): each enabled unit combines its texel with the running colour
     if units != 0:

@@ -35,6 +35,8 @@ TEX_SLOT0 = 41                 # varying slot of unit 0's (s, t, r, q); unit u a
 PHONG_SLOT, PHONG_LIGHTS, PHONG_MODE, PHONG_COLOR_MATERIAL = 56, 57, 58, 59
 # occlusion queries (engine/queries.py): index in fsi of the per-row sample counters, 0: off
 SAMPLE_COUNTER = 60
+# bump mapping (engine/bump.py): index in fsf of the bump map's block, 0: off
+BUMP_MAP = 61
 FSI_SIZE = 64
 
 # ---- float state (fsf)

@@ -61,7 +61,8 @@ def set_phong_shading(enabled=True, reflection="blinn", ctx=None):
 def active(ctx, batch):
     """Whether a lit batch is shaded per fragment."""
     st = ctx.state
-    return (st.enabled[S.SOFTGL_PHONG_SHADING] and st.shade_model == C.GL_SMOOTH
+    per_fragment = st.enabled[S.SOFTGL_PHONG_SHADING] or getattr(st, "bump_map", None) is not None
+    return (per_fragment and st.shade_model == C.GL_SMOOTH
             and not batch.material_changes and st.render_mode == C.GL_RENDER)
 
 

@@ -14,6 +14,7 @@ import numpy as np
 from softgl.GL import constants as C
 from softgl.engine import antialias as AA
 from softgl.engine import assembly
+from softgl.engine import bump
 from softgl.engine import clip as CL
 from softgl.engine import fragment_state
 from softgl.engine import inspector
@@ -61,6 +62,8 @@ class RasterSetup:
         self.tex_args = texture_units.kernel_arguments(ctx, layout, self.fsi)
         # room for the inspector's records while a pixel is watched (softgl.inspect)
         self.fsi, self.fsf = inspector.extend(ctx, self.fsi, self.fsf)
+        # the bump map's gradients after them (engine/bump.py)
+        self.fsf = bump.extend(ctx, layout, self.fsi, self.fsf)
         # per-row sample counters while an occlusion query is active (engine/queries.py)
         self.fsi = queries.extend(ctx, self.fsi)
         self.calls = inspector.CallMaps()

@@ -39,7 +39,8 @@ class VertexBatch:
 class VaryingLayout:
     """Which varying slots hold what: colour is always slots 0..3."""
 
-    def __init__(self, secondary=False, tex_units=(), fog=False, units=4, phong=False):
+    def __init__(self, secondary=False, tex_units=(), fog=False, units=4, phong=False,
+                 bump=False):
         k = 4
         self.secondary = -1
         if secondary:
@@ -57,6 +58,10 @@ class VaryingLayout:
         if fog:
             self.fog = k
             k += 1
+        self.bump = -1                  # the bump map's (s, t, r, q) (engine/bump.py)
+        if bump:
+            self.bump = k
+            k += 4
         self.size = k
 
 
@@ -115,7 +120,9 @@ def process(ctx, batch):
     secondary = separate_specular or (en[C.GL_COLOR_SUM] and not lit)
     fog = en[C.GL_FOG]
     per_fragment = lit and phong_shading.active(ctx, batch)
-    layout = VaryingLayout(secondary, tex_units, fog, len(st.texture_units), per_fragment)
+    bump_map = getattr(st, "bump_map", None) if per_fragment else None
+    layout = VaryingLayout(secondary, tex_units, fog, len(st.texture_units), per_fragment,
+                           bump_map is not None)
     var = np.empty((n, layout.size), np.float32)
     back = np.zeros((1, 4), np.float32)
     two_sided = False
@@ -143,6 +150,9 @@ def process(ctx, batch):
     for u in tex_units:
         s = layout.tex[u]
         var[:, s:s + 4] = texgen.texture_coordinates(ctx, u, batch, eye, mv)
+    if bump_map is not None:
+        s = layout.bump
+        var[:, s:s + 4] = texgen.texture_coordinates(ctx, bump_map.unit, batch, eye, mv)
     if fog:
         if st.fog_coord_src == C.GL_FOG_COORD:
             fc = batch.fog_coord if batch.fog_coord is not None else [st.current_fog_coord]

@@ -144,7 +144,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     esq = np.empty(4, np.int64)
     esr = np.empty(4, np.int64)
     nb = back.shape[1]
-    need_planes = fsi[F.TEXTURE_UNITS_ON] != 0
+    need_planes = fsi[F.TEXTURE_UNITS_ON] != 0 or fsi[F.BUMP_MAP] != 0
     watching = INS.watching_rows(fsi, row0, row1)       # the inspector's pixel is here
     for j in range(offsets[band], offsets[band + 1]):
         t = ids[j]
