@@ -18,6 +18,7 @@ from softgl.GL.state_queries import *  # noqa: F401,F403
 from softgl.GL.texturing import *  # noqa: F401,F403
 from softgl.GL.evaluators import *  # noqa: F401,F403
 from softgl.GL.queries import *  # noqa: F401,F403
+from softgl.GL.variants import *  # noqa: F401,F403
 from softgl.error import GLError  # noqa: F401
 from softgl.GL import extensions as _extensions  # noqa: F401  (OpenGL.GL.ARB.* modules)
 
