@@ -10,6 +10,7 @@
 display lists alike.
 """
 import numpy as np
+from numba import njit
 
 from softgl.GL import constants as C
 from softgl.engine import antialias as AA
@@ -103,8 +104,9 @@ def draw(ctx, mode, batch, indices=None):
             idx = np.asarray(indices, np.int64)
             prim.triangles = idx[prim.triangles]
             prim.provoking = idx[prim.provoking]
-            prim.edges = idx[prim.edges]
-            prim.corners = idx[prim.corners]
+            if ctx.state.polygon_mode[0] != C.GL_FILL or ctx.state.polygon_mode[1] != C.GL_FILL:
+                prim.edges = idx[prim.edges]          # only outlines and points use them
+                prim.corners = idx[prim.corners]
         _draw_polygons(ctx, mode, vout, prim, setup)
     setup.inspect(ctx, mode)
 
@@ -213,59 +215,92 @@ def _draw_polygons(ctx, mode, vout, prim, setup):
         if vout.two_sided:
             back = np.concatenate([back, nback])
     win = CL.window_coordinates(clipc, st.viewport, st.depth_range)
-    # facing per polygon: the sign of its window-space area (§3.5.1 eq. 3.6), summed over
-    # its clipped triangles
-    poly_of_tri = prim.polygon[src]
-    a, b, c = win[tris[:, 0]], win[tris[:, 1]], win[tris[:, 2]]
-    area = ((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1]))
-    area = np.nan_to_num(area, nan=0.0, posinf=0.0, neginf=0.0)
-    poly_area = np.bincount(poly_of_tri, weights=area, minlength=prim.count)
-    ccw = poly_area > 0
-    front = ccw if st.front_face == C.GL_CCW else ~ccw
-    visible = np.ones(prim.count, bool)
+    cull = 0
     if en[C.GL_CULL_FACE]:
-        if st.cull_face_mode == C.GL_FRONT:
-            visible = ~front
-        elif st.cull_face_mode == C.GL_BACK:
-            visible = front
-        else:
-            visible[:] = False
-    mode_of = np.where(front, st.polygon_mode[0], st.polygon_mode[1])
+        cull = {C.GL_FRONT: 1, C.GL_BACK: 2}.get(st.cull_face_mode, 3)
     flat = st.shade_model == C.GL_FLAT
     two = vout.two_sided
-    # filled polygons
-    fill_poly = visible & (mode_of == C.GL_FILL)
-    keep = fill_poly[poly_of_tri]
-    if keep.any():
-        t = tris[keep]
-        tp = poly_of_tri[keep]
-        tflags = np.zeros(t.shape[0], np.int32)
-        if two:
-            tflags[~front[tp]] |= RT.BACK_FACING
-        if flat:
-            tflags |= RT.FLAT
-        tprov = prim.provoking[src[keep]]
+    # facing per polygon (the sign of its window-space area, §3.5.1 eq. 3.6, summed over
+    # its clipped triangles), culling, and the triangles of the filled polygons
+    t, tflags, tprov, tp, front = _fill_triangles(
+        win, tris, src, np.asarray(prim.polygon, np.int64), np.asarray(prim.provoking, np.int64),
+        prim.count, st.front_face == C.GL_CCW, cull, st.polygon_mode[0], st.polygon_mode[1],
+        C.GL_FILL, two, flat, RT.BACK_FACING, RT.FLAT)
+    if t.shape[0]:
         offset = (0.0, 0.0)
         if en[C.GL_POLYGON_OFFSET_FILL]:
             offset = (st.polygon_offset_factor, st.polygon_offset_units)
         setup.raster_call("triangle", tp)
         if en[C.GL_POLYGON_SMOOTH] and st.hints[C.GL_POLYGON_SMOOTH_HINT] == C.GL_NICEST:
             AA.draw_smooth_triangles(setup.target, win, var,
-                                     back if two else np.zeros((1, 4), np.float32), t,
-                                     tflags, tprov, offset, setup.fsi, setup.fsf,
-                                     setup.stipple, setup.tex_args)
+                                     back if two else np.zeros((1, 4), np.float32),
+                                     t.astype(np.int64), tflags, tprov.astype(np.int64),
+                                     offset, setup.fsi, setup.fsf, setup.stipple,
+                                     setup.tex_args)
         else:
             RT.draw_triangles(setup.target, win, var,
                               back if two else np.zeros((1, 4), np.float32),
-                              t.astype(np.int32), tflags, tprov.astype(np.int32), offset,
+                              t, tflags, tprov, offset,
                               setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
+    if st.polygon_mode[0] == C.GL_FILL and st.polygon_mode[1] == C.GL_FILL:
+        return
     # outlined and point polygons: their boundary edges / corners, as lines and points
+    visible = np.ones(prim.count, bool)
+    if cull:
+        visible = ~front if cull == 1 else (front.copy() if cull == 2 else ~visible)
+    mode_of = np.where(front, st.polygon_mode[0], st.polygon_mode[1])
     line_poly = visible & (mode_of == C.GL_LINE)
     point_poly = visible & (mode_of == C.GL_POINT)
     if line_poly.any() or point_poly.any():
         edge_ok = _edge_flags(mode, vout.edge_flag, prim.corners)
         _draw_polygon_outlines(ctx, vout, prim, win, front, flat, line_poly, point_poly,
                                edge_ok, setup)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _fill_triangles(win, tris, src, polygon, provoking, count, ccw_is_front, cull, mode_front,
+                    mode_back, fill_mode, two_sided, flat, back_flag, flat_flag):
+    """The triangles to fill, in one pass over the clipped triangles (tris, with src the
+    assembled triangle each came from): (triangles int32 (T, 3), flags int32, provoking
+    vertex int32, polygon int64 of each, front bool per polygon).  A polygon's facing is
+    the sign of its window-space area (NaN and infinite parts ignored); cull: 0 none,
+    1 front, 2 back, 3 both faces."""
+    T = tris.shape[0]
+    area = np.zeros(count, np.float64)
+    for t in range(T):
+        a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
+        s = ((win[b, 0] - win[a, 0]) * (win[c, 1] - win[a, 1])
+             - (win[c, 0] - win[a, 0]) * (win[b, 1] - win[a, 1]))
+        if s == s and abs(s) != np.inf:
+            area[polygon[src[t]]] += s
+    front = np.empty(count, np.bool_)
+    for p in range(count):
+        front[p] = (area[p] > 0) == ccw_is_front
+    out = np.empty((T, 3), np.int32)
+    flags = np.empty(T, np.int32)
+    prov = np.empty(T, np.int32)
+    poly = np.empty(T, np.int64)
+    k = 0
+    for t in range(T):
+        p = polygon[src[t]]
+        f = front[p]
+        if cull == 3 or (cull == 1 and f) or (cull == 2 and not f):
+            continue
+        if (mode_front if f else mode_back) != fill_mode:
+            continue
+        out[k, 0] = tris[t, 0]
+        out[k, 1] = tris[t, 1]
+        out[k, 2] = tris[t, 2]
+        fl = 0
+        if two_sided and not f:
+            fl |= back_flag
+        if flat:
+            fl |= flat_flag
+        flags[k] = fl
+        prov[k] = provoking[src[t]]
+        poly[k] = p
+        k += 1
+    return out[:k], flags[:k], prov[:k], poly[:k], front
 
 
 def _edge_flags(mode, flags, corners):

@@ -79,26 +79,36 @@ SRC_TEXTURE, SRC_CONSTANT, SRC_PRIMARY, SRC_PREVIOUS, SRC_TEXTURE0 = 0, 1, 2, 3,
 OP_COLOR, OP_ONE_MINUS_COLOR, OP_ALPHA, OP_ONE_MINUS_ALPHA = 0, 1, 2, 3
 ENV_GENERIC, ENV_MODULATE, ENV_REPLACE = 0, 1, 2
 
-# rows of the float32 scratch
+# Scratch rows.  The kernels index these 2-D arrays directly (fs[row, i]) instead of
+# taking row views: every array view costs Numba a reference-count update, which adds up
+# to microseconds per span in code this size.
+# float32 scratch (NF, chunk)
 F_S, F_T, F_R = 0, 1, 2              # coordinates being sampled
-F_S0, F_T0, F_R0 = 3, 4, 5           # the fragment's coordinates (anisotropic centre)
+F_S0, F_T0, F_R0 = 3, 4, 5           # the fragment's own coordinates (anisotropic centre)
 F_LAM, F_FRAC, F_LIN, F_WGT = 6, 7, 8, 9
 F_WS, F_WT, F_WR = 10, 11, 12        # filter weights per axis
-F_AX, F_AY, F_AZ = 13, 14, 15        # anisotropic: major-axis step in (s, t, r)
-F_TMP = 16                           # 3 rows
-F_REF = 19                           # depth comparison reference r
-NF = 20
-NF_ENV = 16                          # combine: 3 args x 4 channels + the constant colour
-# rows of the int32 scratch
-I_FACE, I_L1, I_L2, I_LEV = 0, 1, 2, 3
-I_W, I_H, I_D, I_ORG = 4, 5, 6, 7
-I_I0, I_J0, I_K0, I_N = 8, 9, 10, 11
-I_ADDR = 12                          # 8 rows
-NI = 20
+F_DX = 13                            # d(s, t, r)/dx: 3 rows
+F_DY = 16                            # d(s, t, r)/dy: 3 rows
+F_AX = 19                            # anisotropic major axis in (s, t, r): 3 rows
+F_LW = 22                            # weight of the level being sampled
+F_REF = 23                           # depth comparison reference r
+NF = 24
+# int32 scratch (NI, chunk)
+I_FACE, I_L1, I_L2, I_N, I_BITS = 0, 1, 2, 3, 4
+I_W, I_H, I_D, I_ORG = 5, 6, 7, 8
+I_ADDR, I_ROW, I_SLICE = 9, 10, 11
+NI = 12
+# float32 environment scratch (NE, chunk)
+E_ARG = 0                            # 3 arguments x (r, g, b, a)
+E_CONST = 12
+E_CUR = 16                           # the chunk's running colour
+E_PRIM = 20                          # the primary colour (before unit 0)
+NE = 24
 
 COORD_LIMIT = np.float32(8388608.0)  # 2^23: larger coordinates carry no fraction anyway
 INV255 = np.float32(1.0 / 255.0)
 LN2_INV = np.float32(1.4426950408889634)
+CHUNK = 1024                         # fragments per pass (spans are at most this long)
 
 
 @njit(inline="always", **_JIT)
@@ -112,122 +122,134 @@ def _sane(v):
 
 
 @njit(**_JIT)
-def fast_log2(n, x, out, bits_row):
-    """out[i] = log2(x[i]) for x > 0 to ~1e-5, vectorizable (exponent + series of the
-    mantissa); x <= 0 or NaN gives a very negative value.  bits_row: int32 scratch."""
-    xb = x.view(np.int32)
+def fast_log2(n, fs, src, dst, iscr):
+    """fs[dst] = log2(fs[src]) for positive values to ~1e-5, vectorizable (exponent plus a
+    series for the mantissa); zero or NaN gives -200."""
+    xb = fs[src].view(np.int32)
+    mb = iscr[I_BITS]
     for i in range(n):
         b = xb[i]
-        e = ((b >> 23) & 255) - 127
-        bits_row[i] = (b & 0x007FFFFF) | 0x3F800000
-        out[i] = np.float32(e)
-    m = bits_row.view(np.float32)
+        mb[i] = (b & 0x007FFFFF) | 0x3F800000
+        fs[dst, i] = np.float32(((b >> 23) & 255) - 127)
+    m = mb.view(np.float32)
     for i in range(n):
         mm = m[i]
         t = (mm - np.float32(1.0)) / (mm + np.float32(1.0))
         t2 = t * t
         ln = np.float32(2.0) * t * (np.float32(1.0) + t2 * (np.float32(1.0 / 3.0) + t2 * (
             np.float32(0.2) + t2 * np.float32(1.0 / 7.0))))
-        v = out[i] + ln * LN2_INV
-        if not (x[i] > np.float32(1e-30)):
+        v = fs[dst, i] + ln * LN2_INV
+        if not (fs[src, i] > np.float32(1e-30)):
             v = np.float32(-200.0)
-        out[i] = v
+        fs[dst, i] = v
 
 
 # ----------------------------------------------------------------------------- coordinates
 @njit(**_JIT)
-def _coordinates(n, var, slot, divide, dims, S, T, R):
-    """s, t, r of the fragments (divided by q when divide), sanitized."""
-    vs = var[slot]
-    vt = var[slot + 1]
-    vr = var[slot + 2]
-    vq = var[slot + 3]
+def _coordinates(n, off, var, slot, divide, fs):
+    """s, t, r of fragments off .. off+n-1 (divided by q when divide), sanitized."""
+    o = np.uintp(off)
     if divide:
         for i in range(n):
-            iq = np.float32(1.0) / vq[i]
-            S[i] = _sane(vs[i] * iq)
-            T[i] = _sane(vt[i] * iq)
-            R[i] = _sane(vr[i] * iq)
+            j = o + np.uintp(i)
+            iq = np.float32(1.0) / var[slot + 3, j]
+            fs[F_S, i] = _sane(var[slot, j] * iq)
+            fs[F_T, i] = _sane(var[slot + 1, j] * iq)
+            fs[F_R, i] = _sane(var[slot + 2, j] * iq)
     else:
         for i in range(n):
-            S[i] = _sane(vs[i])
-            T[i] = _sane(vt[i])
-            R[i] = _sane(vr[i])
+            j = o + np.uintp(i)
+            fs[F_S, i] = _sane(var[slot, j])
+            fs[F_T, i] = _sane(var[slot + 1, j])
+            fs[F_R, i] = _sane(var[slot + 2, j])
 
 
 @njit(**_JIT)
-def _cube_faces(n, S, T, R, face, ms, mt, dsx, dtx, drx, dsy, dty, dry, with_derivs):
-    """Cube map face selection (§3.8.6, Table 3.19): face index, face coordinates in S, T;
-    with_derivs: the derivatives of the face coordinates overwrite ds*, dt* (x and y)."""
-    for i in range(n):
-        rx, ry, rz = S[i], T[i], R[i]
-        ax, ay, az = abs(rx), abs(ry), abs(rz)
-        if ax >= ay and ax >= az:
-            if rx >= 0:
-                f, sc, tc, ma = 0, -rz, -ry, ax
-                dscx, dtcx, dmx = -drx[i], -dtx[i], dsx[i]
-                dscy, dtcy, dmy = -dry[i], -dty[i], dsy[i]
-            else:
-                f, sc, tc, ma = 1, rz, -ry, ax
-                dscx, dtcx, dmx = drx[i], -dtx[i], -dsx[i]
-                dscy, dtcy, dmy = dry[i], -dty[i], -dsy[i]
-        elif ay >= az:
-            if ry >= 0:
-                f, sc, tc, ma = 2, rx, rz, ay
-                dscx, dtcx, dmx = dsx[i], drx[i], dtx[i]
-                dscy, dtcy, dmy = dsy[i], dry[i], dty[i]
-            else:
-                f, sc, tc, ma = 3, rx, -rz, ay
-                dscx, dtcx, dmx = dsx[i], -drx[i], -dtx[i]
-                dscy, dtcy, dmy = dsy[i], -dry[i], -dty[i]
-        else:
-            if rz >= 0:
-                f, sc, tc, ma = 4, rx, -ry, az
-                dscx, dtcx, dmx = dsx[i], -dtx[i], drx[i]
-                dscy, dtcy, dmy = dsy[i], -dty[i], dry[i]
-            else:
-                f, sc, tc, ma = 5, -rx, -ry, az
-                dscx, dtcx, dmx = -dsx[i], -dtx[i], -drx[i]
-                dscy, dtcy, dmy = -dsy[i], -dty[i], -dry[i]
-        face[i] = f
-        if ma > np.float32(0.0):
-            inv = np.float32(1.0) / ma
-        else:
-            inv = np.float32(0.0)
-        s_ = sc * inv
-        t_ = tc * inv
-        ms[i] = np.float32(0.5) * (s_ + np.float32(1.0))
-        mt[i] = np.float32(0.5) * (t_ + np.float32(1.0))
-        if with_derivs:
-            h = np.float32(0.5) * inv
-            dsx[i] = h * (dscx - s_ * dmx)
-            dtx[i] = h * (dtcx - t_ * dmx)
-            dsy[i] = h * (dscy - s_ * dmy)
-            dty[i] = h * (dtcy - t_ * dmy)
-            drx[i] = np.float32(0.0)
-            dry[i] = np.float32(0.0)
-
-
-@njit(**_JIT)
-def _derivatives(n, var, planes, slot, denom, coords, dx, dy, ncoord):
-    """Window-space derivatives of coords[c] = P_c / P_denom (both planes linear in x, y):
-    d/dx = (P_c,x - coord * P_denom,x) / P_denom, the same in y (exact, per fragment)."""
+def _derivatives(n, off, planes, slot, denom, fs):
+    """Window-space derivatives of the coordinates c = P_c / P_denom (planes linear in x, y):
+    dc/dx = (P_c,x - c P_denom,x) / P_denom, likewise in y; exact, per fragment."""
     q0 = planes[denom, 0]
     qx = planes[denom, 1]
-    qy = planes[denom, 2]
-    for c in range(ncoord):
+    fqx = np.float32(qx)
+    fqy = np.float32(planes[denom, 2])
+    for c in range(3):
         px = np.float32(planes[slot + c, 1])
         py = np.float32(planes[slot + c, 2])
-        fqx = np.float32(qx)
-        fqy = np.float32(qy)
-        co = coords[c]
-        ox = dx[c]
-        oy = dy[c]
         for i in range(n):
-            qv = np.float32(q0 + qx * i)
-            inv = np.float32(1.0) / qv
-            ox[i] = (px - co[i] * fqx) * inv
-            oy[i] = (py - co[i] * fqy) * inv
+            inv = np.float32(1.0) / np.float32(q0 + qx * (off + i))
+            co = fs[F_S + c, i]
+            fs[F_DX + c, i] = (px - co * fqx) * inv
+            fs[F_DY + c, i] = (py - co * fqy) * inv
+
+
+@njit(**_JIT)
+def _cube_faces(n, fs, iscr, with_derivs):
+    """Cube map face selection (§3.8.6, Table 3.19): the face index, the face coordinates
+    (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2) in place of S, T, and with_derivs
+    the derivatives of the face coordinates in place of those of (s, t, r)."""
+    for i in range(n):
+        rx, ry, rz = fs[F_S, i], fs[F_T, i], fs[F_R, i]
+        ax, ay, az = abs(rx), abs(ry), abs(rz)
+        # sc = a*x + b*y + c*z etc. as signed selections of the major axis table
+        if ax >= ay and ax >= az:
+            f = 0 if rx >= 0 else 1
+            sg = np.float32(1.0) if rx >= 0 else np.float32(-1.0)
+            # +X: sc = -rz, tc = -ry ; -X: sc = +rz, tc = -ry ; ma = rx
+            sc, tc, ma = -sg * rz, -ry, ax
+            ks, kt, km = (2, -sg), (1, np.float32(-1.0)), (0, sg)
+        elif ay >= az:
+            f = 2 if ry >= 0 else 3
+            sg = np.float32(1.0) if ry >= 0 else np.float32(-1.0)
+            # +Y: sc = rx, tc = rz ; -Y: sc = rx, tc = -rz ; ma = ry
+            sc, tc, ma = rx, sg * rz, ay
+            ks, kt, km = (0, np.float32(1.0)), (2, sg), (1, sg)
+        else:
+            f = 4 if rz >= 0 else 5
+            sg = np.float32(1.0) if rz >= 0 else np.float32(-1.0)
+            # +Z: sc = rx, tc = -ry ; -Z: sc = -rx, tc = -ry ; ma = rz
+            sc, tc, ma = sg * rx, -ry, az
+            ks, kt, km = (0, sg), (1, np.float32(-1.0)), (2, sg)
+        iscr[I_FACE, i] = f
+        inv = np.float32(1.0) / ma if ma > np.float32(0.0) else np.float32(0.0)
+        s_ = sc * inv
+        t_ = tc * inv
+        fs[F_S, i] = np.float32(0.5) * (s_ + np.float32(1.0))
+        fs[F_T, i] = np.float32(0.5) * (t_ + np.float32(1.0))
+        if with_derivs:
+            h = np.float32(0.5) * inv
+            for dr in (F_DX, F_DY):
+                dsc = ks[1] * fs[dr + ks[0], i]
+                dtc = kt[1] * fs[dr + kt[0], i]
+                dma = km[1] * fs[dr + km[0], i]
+                fs[dr, i] = h * (dsc - s_ * dma)
+                fs[dr + 1, i] = h * (dtc - t_ * dma)
+                fs[dr + 2, i] = np.float32(0.0)
+
+
+@njit(**_JIT)
+def _rho(n, fs, iscr, wb, hb, db, aniso, max_aniso):
+    """ρ² per fragment (into F_FRAC, §3.8.8) from the derivative rows; with anisotropy
+    N = min(ceil(Pmax / Pmin), max) samples (I_N), ρ² = (Pmax / N)² and the major axis in
+    coordinate space (F_AX..)."""
+    for i in range(n):
+        ux, uy = fs[F_DX, i] * wb, fs[F_DY, i] * wb
+        vx, vy = fs[F_DX + 1, i] * hb, fs[F_DY + 1, i] * hb
+        wx, wy = fs[F_DX + 2, i] * db, fs[F_DY + 2, i] * db
+        px = ux * ux + vx * vx + wx * wx
+        py = uy * uy + vy * vy + wy * wy
+        big = max(px, py)
+        if aniso:
+            small = min(px, py)
+            ratio = np.sqrt(big / small) if small > np.float32(0.0) else np.float32(1e9)
+            nn = min(np.ceil(ratio), np.float32(max_aniso))
+            if not (nn >= np.float32(1.0)):
+                nn = np.float32(1.0)
+            iscr[I_N, i] = np.int32(nn)
+            big = big / (nn * nn)
+            major = F_DX if px >= py else F_DY
+            for c in range(3):
+                fs[F_AX + c, i] = fs[major + c, i]
+        fs[F_FRAC, i] = big
 
 
 # ----------------------------------------------------------------------------- levels
@@ -258,25 +280,22 @@ def _select(lam, minf, magf, c, base, q):
 
 
 @njit(**_JIT)
-def _select_levels(n, lam, d, p, l1, l2, frac, lin):
-    minf, magf = d[D_MIN], d[D_MAG]
-    c = p[P_C]
-    base, q = d[D_LEVEL_BASE], d[D_LEVEL_Q]
+def _select_levels(n, fs, iscr, minf, magf, c, base, q):
     for i in range(n):
-        a, b, f, li = _select(lam[i], minf, magf, c, base, q)
-        l1[i] = a
-        l2[i] = b
-        frac[i] = f
-        lin[i] = li
+        a, b, f, li = _select(fs[F_LAM, i], minf, magf, c, base, q)
+        iscr[I_L1, i] = a
+        iscr[I_L2, i] = b
+        fs[F_FRAC, i] = f
+        fs[F_LIN, i] = li
 
 
 @njit(inline="always", **_JIT)
-def _lod(rho2, p):
+def _lod(rho2, bias, lo, hi):
     """λ from ρ²: log2 ρ + bias, clamped to [MIN_LOD, MAX_LOD]."""
     if not (rho2 > 1e-30):
         rho2 = 1e-30
-    lam = 0.5 * np.log2(rho2) + p[P_BIAS]
-    return min(max(lam, p[P_MIN_LOD]), p[P_MAX_LOD])
+    lam = 0.5 * np.log2(rho2) + bias
+    return min(max(lam, lo), hi)
 
 
 # ----------------------------------------------------------------------------- sampling
@@ -309,152 +328,155 @@ def _wrap(c, N, lin, rep, mir, bord):
 
 
 @njit(**_JIT)
-def _texel_addresses(n, d, fs, iscr, lev, uniform_level, level_value):
+def _texel_addresses(n, desc, u, fs, iscr, lev_row, uniform_level, level_value):
     """Per fragment: the size and origin of its level (and cube face), the wrapped texel
-    indices and weights along each axis, and the address of the first filter corner plus
-    the row and slice strides of the padded level."""
-    tgt = d[D_TARGET]
+    indices and weights along each axis, and the address of the first filter corner with
+    the row and slice strides of the padded level (I_ADDR, I_ROW, I_SLICE)."""
+    tgt = desc[u, D_TARGET]
     cube = tgt == T_CUBE
-    dims = 1 if tgt == T_1D else (3 if tgt == T_3D else 2)
-    face = iscr[I_FACE]
-    a0, rs, ss = iscr[I_ADDR], iscr[I_ADDR + 1], iscr[I_ADDR + 2]
-    S, T, R, lin = fs[F_S], fs[F_T], fs[F_R], fs[F_LIN]
-    ws, wt, wr = fs[F_WS], fs[F_WT], fs[F_WR]
-    modes = (d[D_WRAP_S], d[D_WRAP_T], d[D_WRAP_R])
-    rep_s, mir_s, bord_s = (modes[0] == WRAP_REPEAT, modes[0] == WRAP_MIRRORED_REPEAT,
-                            modes[0] == WRAP_CLAMP_TO_BORDER)
-    rep_t, mir_t, bord_t = (modes[1] == WRAP_REPEAT, modes[1] == WRAP_MIRRORED_REPEAT,
-                            modes[1] == WRAP_CLAMP_TO_BORDER)
-    rep_r, mir_r, bord_r = (modes[2] == WRAP_REPEAT, modes[2] == WRAP_MIRRORED_REPEAT,
-                            modes[2] == WRAP_CLAMP_TO_BORDER)
-    fixed = uniform_level and not cube
-    ef = D_LEVELS + level_value * LEVEL_ENTRY
-    zero = np.float32(0.0)
-    for i in range(n):
-        e = ef if fixed else D_LEVELS + ((face[i] if cube else 0) * MAX_LEVELS
-                                         + lev[i]) * LEVEL_ENTRY
-        org = np.int32(d[e])
-        W = max(np.int32(d[e + 1]), np.int32(1))
-        H = max(np.int32(d[e + 2]), np.int32(1))
-        D = max(np.int32(d[e + 3]), np.int32(1))
-        li = lin[i]
-        i0, w0 = _wrap(S[i], W, li, rep_s, mir_s, bord_s)
-        j0, w1 = np.int32(0), zero
-        k0, w2 = np.int32(0), zero
-        if dims >= 2:
-            j0, w1 = _wrap(T[i], H, li, rep_t, mir_t, bord_t)
-        if dims == 3:
-            k0, w2 = _wrap(R[i], D, li, rep_r, mir_r, bord_r)
-        row = W + np.int32(3)
-        sl = (H + np.int32(3)) * row
-        a0[i] = org + k0 * sl + j0 * row + i0
-        rs[i] = row
-        ss[i] = sl
-        ws[i] = w0
-        wt[i] = w1
-        wr[i] = w2
+    has_t = np.int32(0 if tgt == T_1D else 1)
+    fhas_t = np.float32(has_t)
+    if uniform_level and not cube:
+        e = D_LEVELS + level_value * LEVEL_ENTRY
+        o0 = np.int32(desc[u, e])
+        w0 = max(np.int32(desc[u, e + 1]), np.int32(1))
+        h0 = max(np.int32(desc[u, e + 2]), np.int32(1))
+        dd0 = max(np.int32(desc[u, e + 3]), np.int32(1))
+        for i in range(n):
+            iscr[I_ORG, i] = o0
+            iscr[I_W, i] = w0
+            iscr[I_H, i] = h0
+            iscr[I_D, i] = dd0
+    else:
+        for i in range(n):
+            f = iscr[I_FACE, i] if cube else 0
+            e = D_LEVELS + (f * MAX_LEVELS + iscr[lev_row, i]) * LEVEL_ENTRY
+            iscr[I_ORG, i] = np.int32(desc[u, e])
+            iscr[I_W, i] = max(np.int32(desc[u, e + 1]), np.int32(1))
+            iscr[I_H, i] = max(np.int32(desc[u, e + 2]), np.int32(1))
+            iscr[I_D, i] = max(np.int32(desc[u, e + 3]), np.int32(1))
+    ms, mt, mr = desc[u, D_WRAP_S], desc[u, D_WRAP_T], desc[u, D_WRAP_R]
+    rep_s, mir_s, bord_s = ms == WRAP_REPEAT, ms == WRAP_MIRRORED_REPEAT, ms == WRAP_CLAMP_TO_BORDER
+    rep_t, mir_t, bord_t = mt == WRAP_REPEAT, mt == WRAP_MIRRORED_REPEAT, mt == WRAP_CLAMP_TO_BORDER
+    rep_r, mir_r, bord_r = mr == WRAP_REPEAT, mr == WRAP_MIRRORED_REPEAT, mr == WRAP_CLAMP_TO_BORDER
+    three = np.int32(3)
+    if tgt == T_3D:
+        for i in range(n):
+            W = iscr[I_W, i]
+            H = iscr[I_H, i]
+            li = fs[F_LIN, i]
+            i0, w0 = _wrap(fs[F_S, i], W, li, rep_s, mir_s, bord_s)
+            j0, w1 = _wrap(fs[F_T, i], H, li, rep_t, mir_t, bord_t)
+            k0, w2 = _wrap(fs[F_R, i], iscr[I_D, i], li, rep_r, mir_r, bord_r)
+            row = W + three
+            sl = (H + three) * row
+            iscr[I_ADDR, i] = iscr[I_ORG, i] + k0 * sl + j0 * row + i0
+            iscr[I_ROW, i] = row
+            iscr[I_SLICE, i] = sl
+            fs[F_WS, i] = w0
+            fs[F_WT, i] = w1
+            fs[F_WR, i] = w2
+    else:
+        for i in range(n):
+            W = iscr[I_W, i]
+            li = fs[F_LIN, i]
+            i0, w0 = _wrap(fs[F_S, i], W, li, rep_s, mir_s, bord_s)
+            j0, w1 = _wrap(fs[F_T, i], iscr[I_H, i], li, rep_t, mir_t, bord_t)
+            row = W + three
+            iscr[I_ADDR, i] = iscr[I_ORG, i] + j0 * has_t * row + i0
+            iscr[I_ROW, i] = row
+            fs[F_WS, i] = w0
+            fs[F_WT, i] = w1 * fhas_t
 
 
 @njit(**_JIT)
 def _fetch_corners(n, texels, iscr, ncorner, tx):
-    """The one gather pass: tx[k * n + i] = corner k of fragment i's filter footprint."""
-    a0, rs, ss = iscr[I_ADDR], iscr[I_ADDR + 1], iscr[I_ADDR + 2]
+    """The one gather pass: tx[k, i] = corner k of fragment i's filter footprint."""
+    one = np.uintp(1)
     for i in range(n):
-        a = np.uintp(a0[i])
-        tx[i] = texels[a]
+        a = np.uintp(iscr[I_ADDR, i])
+        tx[0, i] = texels[a]
         if ncorner > 1:
-            one = np.uintp(1)
-            tx[n + i] = texels[a + one]
+            tx[1, i] = texels[a + one]
             if ncorner > 2:
-                r = np.uintp(rs[i])
-                tx[2 * n + i] = texels[a + r]
-                tx[3 * n + i] = texels[a + r + one]
+                r = np.uintp(iscr[I_ROW, i])
+                tx[2, i] = texels[a + r]
+                tx[3, i] = texels[a + r + one]
                 if ncorner > 4:
-                    b = a + np.uintp(ss[i])
-                    tx[4 * n + i] = texels[b]
-                    tx[5 * n + i] = texels[b + one]
-                    tx[6 * n + i] = texels[b + r]
-                    tx[7 * n + i] = texels[b + r + one]
+                    b = a + np.uintp(iscr[I_SLICE, i])
+                    tx[4, i] = texels[b]
+                    tx[5, i] = texels[b + one]
+                    tx[6, i] = texels[b + r]
+                    tx[7, i] = texels[b + r + one]
 
 
 @njit(inline="always", **_JIT)
-def _channel(t, sh):
-    return np.float32((t >> sh) & np.uint32(255))
+def _lerp2(a, b, w):
+    """Two texels' channels lerped in 16-bit lanes (SWAR): a, b hold two 8-bit channels
+    at bits 0 and 16 (mask 0x00FF00FF), w the weight of b in 0..256.  Rounded (+128 per
+    lane before the shift; a lane peaks at 255 * 256 + 128 < 2^16): truncating here biased
+    every LINEAR sample low, by up to 3 steps after the two stages of a bilinear filter."""
+    return (((a * (np.uint32(256) - w) + b * w + np.uint32(0x00800080)) >> np.uint32(8))
+            & np.uint32(0x00FF00FF))
+
+
+@njit(inline="always", **_JIT)
+def _bilerp(t0, t1, t2, t3, wx, wy):
+    """Bilinear blend of four RGBA8 texels with 8-bit weights: (R | B << 16, G | A << 16)."""
+    m = np.uint32(0x00FF00FF)
+    e = np.uint32(8)
+    rb = _lerp2(_lerp2(t0 & m, t1 & m, wx), _lerp2(t2 & m, t3 & m, wx), wy)
+    ga = _lerp2(_lerp2((t0 >> e) & m, (t1 >> e) & m, wx),
+                _lerp2((t2 >> e) & m, (t3 >> e) & m, wx), wy)
+    return rb, ga
+
+
+@njit(inline="always", **_JIT)
+def _weight8(w):
+    """A filter weight in [0, 1] as 0..256 fixed point (llvmpipe filters RGBA8 likewise)."""
+    return np.uint32(w * np.float32(256.0) + np.float32(0.5))
+
+
+@njit(inline="always", **_JIT)
+def _add_rgba(res, u, i, rb, ga, k):
+    m8 = np.uint32(255)
+    s16 = np.uint32(16)
+    res[u, 0, i] += np.float32(rb & m8) * k
+    res[u, 1, i] += np.float32(ga & m8) * k
+    res[u, 2, i] += np.float32((rb >> s16) & m8) * k
+    res[u, 3, i] += np.float32((ga >> s16) & m8) * k
 
 
 @njit(**_JIT)
-def _accumulate_color(n, tx, ncorner, ws, wt, wr, weight, out, first):
-    """Filter the fetched RGBA8 corners with the axis weights; out (+)= weight * value."""
-    o0, o1, o2, o3 = out[0], out[1], out[2], out[3]
-    s0, s1, s2, s3 = np.uint32(0), np.uint32(8), np.uint32(16), np.uint32(24)
-    for i in range(n):
-        t0 = tx[i]
-        r = _channel(t0, s0)
-        g = _channel(t0, s1)
-        b = _channel(t0, s2)
-        a = _channel(t0, s3)
-        if ncorner > 1:
-            t1 = tx[n + i]
-            x = ws[i]
-            r += x * (_channel(t1, s0) - r)
-            g += x * (_channel(t1, s1) - g)
-            b += x * (_channel(t1, s2) - b)
-            a += x * (_channel(t1, s3) - a)
-            if ncorner > 2:
-                t2 = tx[2 * n + i]
-                t3 = tx[3 * n + i]
-                r2 = _channel(t2, s0)
-                g2 = _channel(t2, s1)
-                b2 = _channel(t2, s2)
-                a2 = _channel(t2, s3)
-                r2 += x * (_channel(t3, s0) - r2)
-                g2 += x * (_channel(t3, s1) - g2)
-                b2 += x * (_channel(t3, s2) - b2)
-                a2 += x * (_channel(t3, s3) - a2)
-                y = wt[i]
-                r += y * (r2 - r)
-                g += y * (g2 - g)
-                b += y * (b2 - b)
-                a += y * (a2 - a)
-                if ncorner > 4:
-                    t4, t5 = tx[4 * n + i], tx[5 * n + i]
-                    t6, t7 = tx[6 * n + i], tx[7 * n + i]
-                    r4 = _channel(t4, s0)
-                    g4 = _channel(t4, s1)
-                    b4 = _channel(t4, s2)
-                    a4 = _channel(t4, s3)
-                    r4 += x * (_channel(t5, s0) - r4)
-                    g4 += x * (_channel(t5, s1) - g4)
-                    b4 += x * (_channel(t5, s2) - b4)
-                    a4 += x * (_channel(t5, s3) - a4)
-                    r6 = _channel(t6, s0)
-                    g6 = _channel(t6, s1)
-                    b6 = _channel(t6, s2)
-                    a6 = _channel(t6, s3)
-                    r6 += x * (_channel(t7, s0) - r6)
-                    g6 += x * (_channel(t7, s1) - g6)
-                    b6 += x * (_channel(t7, s2) - b6)
-                    a6 += x * (_channel(t7, s3) - a6)
-                    r4 += y * (r6 - r4)
-                    g4 += y * (g6 - g4)
-                    b4 += y * (b6 - b4)
-                    a4 += y * (a6 - a4)
-                    z = wr[i]
-                    r += z * (r4 - r)
-                    g += z * (g4 - g)
-                    b += z * (b4 - b)
-                    a += z * (a4 - a)
-        k = weight[i] * INV255
-        if first:
-            o0[i] = r * k
-            o1[i] = g * k
-            o2[i] = b * k
-            o3[i] = a * k
-        else:
-            o0[i] += r * k
-            o1[i] += g * k
-            o2[i] += b * k
-            o3[i] += a * k
+def _accumulate_color(n, tx, ncorner, fs, res, u):
+    """Filter the fetched RGBA8 corners with the axis weights (8-bit fixed point, two
+    channels per 32-bit word); res[u] += F_LW * value."""
+    m = np.uint32(0x00FF00FF)
+    e = np.uint32(8)
+    if ncorner == 1:
+        for i in range(n):
+            t0 = tx[0, i]
+            _add_rgba(res, u, i, t0 & m, (t0 >> e) & m, fs[F_LW, i] * INV255)
+    elif ncorner == 2:
+        for i in range(n):
+            t0 = tx[0, i]
+            t1 = tx[1, i]
+            wx = _weight8(fs[F_WS, i])
+            _add_rgba(res, u, i, _lerp2(t0 & m, t1 & m, wx), _lerp2((t0 >> e) & m, (t1 >> e) & m, wx),
+                      fs[F_LW, i] * INV255)
+    elif ncorner == 4:
+        for i in range(n):
+            rb, ga = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], _weight8(fs[F_WS, i]),
+                             _weight8(fs[F_WT, i]))
+            _add_rgba(res, u, i, rb, ga, fs[F_LW, i] * INV255)
+    else:
+        for i in range(n):
+            wx = _weight8(fs[F_WS, i])
+            wy = _weight8(fs[F_WT, i])
+            rb, ga = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], wx, wy)
+            rb2, ga2 = _bilerp(tx[4, i], tx[5, i], tx[6, i], tx[7, i], wx, wy)
+            wz = _weight8(fs[F_WR, i])
+            _add_rgba(res, u, i, _lerp2(rb, rb2, wz), _lerp2(ga, ga2, wz), fs[F_LW, i] * INV255)
 
 
 @njit(inline="always", **_JIT)
@@ -480,368 +502,301 @@ def _compare(func, r, dt):
 
 
 @njit(**_JIT)
-def _accumulate_depth(n, tx, ncorner, ws, wt, wr, weight, out, first, compare, func, R):
+def _accumulate_depth(n, tx, ncorner, fs, res, u, compare, func):
     """Depth textures: each corner's depth (or the result of comparing r with it) is
-    filtered; the value goes to out[0] (the depth mode spreads it in _depth_to_rgba)."""
+    filtered with the axis weights; res[u, 0] += F_LW * value."""
     txf = tx.view(np.float32)
-    o = out[0]
+    one = np.float32(1.0)
     for i in range(n):
-        r = R[i]
+        r = fs[F_REF, i]
+        ws, wt, wr = fs[F_WS, i], fs[F_WT, i], fs[F_WR, i]
         v = np.float32(0.0)
-        wsum = np.float32(0.0)
         for k in range(ncorner):
-            dt = txf[k * n + i]
+            dt = txf[k, i]
             val = _compare(func, r, dt) if compare else dt
-            wk = ws[i] if k & 1 else np.float32(1.0) - ws[i]
+            wk = one
+            if ncorner > 1:
+                wk = ws if k & 1 else one - ws
             if ncorner > 2:
-                wk *= wt[i] if k & 2 else np.float32(1.0) - wt[i]
+                wk *= wt if k & 2 else one - wt
             if ncorner > 4:
-                wk *= wr[i] if k & 4 else np.float32(1.0) - wr[i]
-            if ncorner == 1:
-                wk = np.float32(1.0)
+                wk *= wr if k & 4 else one - wr
             v += wk * val
-            wsum += wk
-        v *= weight[i]
-        o[i] = v if first else o[i] + v
+        res[u, 0, i] += v * fs[F_LW, i]
 
 
 @njit(**_JIT)
-def _sample_at(n, texels, d, fs, iscr, tx, out, first, uniform, ul1, ul2, ufrac, ulin):
-    """Sample the level(s) of each fragment at F_S/F_T/F_R; out (+)= F_WGT * value."""
-    tgt = d[D_TARGET]
+def _sample_at(n, texels, desc, u, fs, iscr, tx, res, uniform, ul1, ul2, ufrac, ulin):
+    """Sample the level(s) of each fragment at F_S/F_T/F_R; res[u] += F_WGT * value."""
+    tgt = desc[u, D_TARGET]
     dims = 1 if tgt == T_1D else (3 if tgt == T_3D else 2)
-    wgt = fs[F_WGT]
-    frac = fs[F_FRAC]
-    lw = fs[F_TMP]
     if uniform:
         any_linear = ulin > 0.5
         two = ufrac > 0.0
     else:
-        lin = fs[F_LIN]
         any_linear = False
         two = False
         for i in range(n):
-            if lin[i] > 0.5:
+            if fs[F_LIN, i] > 0.5:
                 any_linear = True
-            if frac[i] > 0.0:
+            if fs[F_FRAC, i] > 0.0:
                 two = True
     ncorner = (1 << dims) if any_linear else 1
-    depth = d[D_DEPTH] != 0
+    depth = desc[u, D_DEPTH] != 0
     for level in range(2 if two else 1):
-        if level == 0:
-            for i in range(n):
-                lw[i] = wgt[i] * (np.float32(1.0) - frac[i])
-        else:
-            for i in range(n):
-                lw[i] = wgt[i] * frac[i]
-        _texel_addresses(n, d, fs, iscr, iscr[I_L1 if level == 0 else I_L2], uniform,
-                         ul1 if level == 0 else ul2)
+        for i in range(n):
+            f = fs[F_FRAC, i]
+            fs[F_LW, i] = fs[F_WGT, i] * (f if level else np.float32(1.0) - f)
+        _texel_addresses(n, desc, u, fs, iscr, I_L2 if level else I_L1, uniform,
+                         ul2 if level else ul1)
         _fetch_corners(n, texels, iscr, ncorner, tx)
         if depth:
-            _accumulate_depth(n, tx, ncorner, fs[F_WS], fs[F_WT], fs[F_WR], lw, out,
-                              first and level == 0, d[D_COMPARE] != 0, d[D_COMPARE_FUNC],
-                              fs[F_REF])
+            _accumulate_depth(n, tx, ncorner, fs, res, u, desc[u, D_COMPARE] != 0,
+                              desc[u, D_COMPARE_FUNC])
         else:
-            _accumulate_color(n, tx, ncorner, fs[F_WS], fs[F_WT], fs[F_WR], lw, out,
-                              first and level == 0)
+            _accumulate_color(n, tx, ncorner, fs, res, u)
 
 
 @njit(**_JIT)
-def _rho(n, fs, iscr, dims, wb, hb, db, aniso, max_aniso):
-    """ρ² per fragment (into F_FRAC) from the derivative rows (d/dx in TMP.., d/dy in
-    AX..); with anisotropy N = min(ceil(Pmax / Pmin), max) samples (I_N), ρ² = (Pmax/N)²
-    and the major axis in coordinate space (S0, T0, R0)."""
-    dx0, dx1, dx2 = fs[F_TMP], fs[F_TMP + 1], fs[F_TMP + 2]
-    dy0, dy1, dy2 = fs[F_AX], fs[F_AY], fs[F_AZ]
-    rho2 = fs[F_FRAC]
-    count = iscr[I_N]
-    ax, ay, az = fs[F_S0], fs[F_T0], fs[F_R0]
-    for i in range(n):
-        ux, uy = dx0[i] * wb, dy0[i] * wb
-        vx, vy = dx1[i] * hb, dy1[i] * hb
-        wx, wy = dx2[i] * db, dy2[i] * db
-        px = ux * ux + vx * vx + wx * wx
-        py = uy * uy + vy * vy + wy * wy
-        big = max(px, py)
-        if aniso:
-            small = min(px, py)
-            ratio = np.sqrt(big / small) if small > np.float32(0.0) else np.float32(1e9)
-            nn = min(np.ceil(ratio), np.float32(max_aniso))
-            if not (nn >= np.float32(1.0)):
-                nn = np.float32(1.0)
-            count[i] = np.int32(nn)
-            big = big / (nn * nn)
-            if px >= py:
-                ax[i], ay[i], az[i] = dx0[i], dx1[i], dx2[i]
-            else:
-                ax[i], ay[i], az[i] = dy0[i], dy1[i], dy2[i]
-        rho2[i] = big
-
-
-@njit(**_JIT)
-def sample_unit(n, var, planes, texels, d, p, out, fs, iscr, tx):
-    """The filtered texel of one unit for n fragments: out (4, n) float32 RGBA, canonical
-    (or depth values in out[0] for depth textures)."""
+def sample_unit(n, off, var, planes, texels, desc, par, u, res, fs, iscr, tx):
+    """The filtered texel of unit u for the n fragments off.. of the span: res[u] (4, n)
+    float32 RGBA, canonical (depth textures: the value in res[u, 0])."""
     K = planes.shape[0] - 1
-    tgt = d[D_TARGET]
-    slot = d[D_SLOT]
+    tgt = desc[u, D_TARGET]
+    slot = desc[u, D_SLOT]
     cube = tgt == T_CUBE
     dims = 1 if tgt == T_1D else (3 if tgt == T_3D else 2)
-    S, T, R = fs[F_S], fs[F_T], fs[F_R]
     has_planes = planes[K, 0] != 0.0 or planes[K, 1] != 0.0 or planes[K, 2] != 0.0
     q_is_one = (has_planes and planes[slot + 3, 0] == planes[K, 0]
                 and planes[slot + 3, 1] == planes[K, 1] and planes[slot + 3, 2] == planes[K, 2])
-    _coordinates(n, var, slot, not (q_is_one or cube), dims, S, T, R)
-    if d[D_DEPTH] and d[D_COMPARE]:
-        # the reference value r, before any cube or wrap processing, clamped to [0, 1]
-        rr = fs[F_REF]
+    _coordinates(n, off, var, slot, not (q_is_one or cube), fs)
+    if desc[u, D_DEPTH] and desc[u, D_COMPARE]:
+        # the reference value r, before cube or wrap processing, clamped to [0, 1]
         for i in range(n):
-            rr[i] = min(max(R[i], np.float32(0.0)), np.float32(1.0))
-    eb = D_LEVELS + d[D_LEVEL_BASE] * LEVEL_ENTRY
-    wb = np.float32(max(d[eb + 1], 1))
-    hb = np.float32(max(d[eb + 2], 1)) if dims >= 2 else np.float32(0.0)
-    db = np.float32(max(d[eb + 3], 1)) if dims == 3 else np.float32(0.0)
-    need = d[D_NEED_LAMBDA] != 0
-    aniso = d[D_ANISO] != 0 and need and has_planes
+            fs[F_REF, i] = min(max(fs[F_R, i], np.float32(0.0)), np.float32(1.0))
+    eb = D_LEVELS + desc[u, D_LEVEL_BASE] * LEVEL_ENTRY
+    wb = np.float32(max(desc[u, eb + 1], 1))
+    hb = np.float32(max(desc[u, eb + 2], 1)) if dims >= 2 else np.float32(0.0)
+    db = np.float32(max(desc[u, eb + 3], 1)) if dims == 3 else np.float32(0.0)
+    bias, lo, hi = par[u, P_BIAS], par[u, P_MIN_LOD], par[u, P_MAX_LOD]
+    need = desc[u, D_NEED_LAMBDA] != 0
+    aniso = desc[u, D_ANISO] != 0 and need and has_planes
     denom = K if cube else slot + 3
     affine = has_planes and planes[denom, 1] == 0.0 and planes[denom, 2] == 0.0 and not cube
     per_fragment = need and has_planes and (not affine or aniso or cube)
-    dx = fs[F_TMP:F_TMP + 3]
-    dy = fs[F_AX:F_AX + 3]
     if per_fragment:
-        # exact derivatives of the perspective-correct coordinates, per fragment
-        _derivatives(n, var, planes, slot, denom, fs[F_S:F_S + 3], dx, dy, 3)
-    elif cube:
-        for c in range(3):
-            for i in range(n):
-                dx[c, i] = np.float32(0.0)
-                dy[c, i] = np.float32(0.0)
+        _derivatives(n, off, planes, slot, denom, fs)
     if cube:
-        _cube_faces(n, S, T, R, iscr[I_FACE], S, T, dx[0], dx[1], dx[2], dy[0], dy[1], dy[2],
-                    per_fragment)
+        _cube_faces(n, fs, iscr, per_fragment)
     lam_u = np.float32(0.0)
     if per_fragment:
-        _rho(n, fs, iscr, dims, wb, hb, db, aniso, p[P_MAX_ANISO])
-        lam = fs[F_LAM]
-        fast_log2(n, fs[F_FRAC], lam, iscr[I_LEV])
-        bias, lo, hi = p[P_BIAS], p[P_MIN_LOD], p[P_MAX_LOD]
+        _rho(n, fs, iscr, wb, hb, db, aniso, par[u, P_MAX_ANISO])
+        fast_log2(n, fs, F_FRAC, F_LAM, iscr)
         for i in range(n):
-            lam[i] = min(max(np.float32(0.5) * lam[i] + bias, lo), hi)
+            fs[F_LAM, i] = min(max(np.float32(0.5) * fs[F_LAM, i] + bias, lo), hi)
     elif need and has_planes:
         # affine coordinates: the same derivatives over the span, one λ
-        q0 = planes[denom, 0]
+        q0 = planes[denom, 0] + planes[denom, 1] * off
         ux = planes[slot, 1] / q0 * wb
         uy = planes[slot, 2] / q0 * wb
         vx = planes[slot + 1, 1] / q0 * hb
         vy = planes[slot + 1, 2] / q0 * hb
         wx = planes[slot + 2, 1] / q0 * db
         wy = planes[slot + 2, 2] / q0 * db
-        lam_u = np.float32(_lod(max(ux * ux + vx * vx + wx * wx, uy * uy + vy * vy + wy * wy), p))
+        lam_u = np.float32(_lod(max(ux * ux + vx * vx + wx * wx, uy * uy + vy * vy + wy * wy),
+                                bias, lo, hi))
     elif need:
         # no derivatives (points, lines, pixel rectangles): λ = 0, then bias and clamps
-        lam_u = np.float32(min(max(p[P_BIAS], p[P_MIN_LOD]), p[P_MAX_LOD]))
-    l1, l2, frac, lin = iscr[I_L1], iscr[I_L2], fs[F_FRAC], fs[F_LIN]
-    ul1, ul2, ufrac, ulin = _select(lam_u, d[D_MIN], d[D_MAG], p[P_C], d[D_LEVEL_BASE],
-                                    d[D_LEVEL_Q])
+        lam_u = np.float32(min(max(bias, lo), hi))
+    minf, magf, c = desc[u, D_MIN], desc[u, D_MAG], par[u, P_C]
+    base, q = desc[u, D_LEVEL_BASE], desc[u, D_LEVEL_Q]
+    ul1, ul2, ufrac, ulin = _select(lam_u, minf, magf, c, base, q)
     if per_fragment:
-        _select_levels(n, fs[F_LAM], d, p, l1, l2, frac, lin)
+        _select_levels(n, fs, iscr, minf, magf, c, base, q)
     else:
         for i in range(n):
-            l1[i] = ul1
-            l2[i] = ul2
-            frac[i] = ufrac
-            lin[i] = ulin
-    wgt = fs[F_WGT]
-    nsamp = iscr[I_N]
+            iscr[I_L1, i] = ul1
+            iscr[I_L2, i] = ul2
+            fs[F_FRAC, i] = ufrac
+            fs[F_LIN, i] = ulin
+    for ch in range(4):
+        for i in range(n):
+            res[u, ch, i] = np.float32(0.0)
     nmax = 1
     if aniso:
         for i in range(n):
-            nmax = max(nmax, nsamp[i])
-        s0, t0, r0 = S.copy(), T.copy(), R.copy()
-    else:
-        s0, t0, r0 = S, T, R
+            nmax = max(nmax, iscr[I_N, i])
+        for k in range(3):
+            for i in range(n):
+                fs[F_S0 + k, i] = fs[F_S + k, i]
     for k in range(nmax):
-        # anisotropic: sample k of N at (k + 1) / (N + 1) - 1/2 of the major axis
-        for i in range(n):
-            if aniso:
-                nn = nsamp[i]
-                if k < nn:
-                    off = np.float32(k + 1) / np.float32(nn + 1) - np.float32(0.5)
-                    wgt[i] = np.float32(1.0) / np.float32(nn)
-                else:
-                    off = np.float32(0.0)
-                    wgt[i] = np.float32(0.0)
-                S[i] = _sane(s0[i] + off * fs[F_S0, i])
-                T[i] = _sane(t0[i] + off * fs[F_T0, i])
-                R[i] = _sane(r0[i] + off * fs[F_R0, i])
-            else:
-                wgt[i] = np.float32(1.0)
-        _sample_at(n, texels, d, fs, iscr, tx, out, k == 0, not per_fragment, ul1, ul2,
-                   ufrac, ulin)
+        if aniso:
+            # sample k of N at (k + 1) / (N + 1) - 1/2 along the major axis
+            for i in range(n):
+                nn = iscr[I_N, i]
+                off_k = np.float32(k + 1) / np.float32(nn + 1) - np.float32(0.5)
+                fs[F_WGT, i] = np.float32(1.0) / np.float32(nn) if k < nn else np.float32(0.0)
+                for a in range(3):
+                    fs[F_S + a, i] = _sane(fs[F_S0 + a, i] + off_k * fs[F_AX + a, i])
+        else:
+            for i in range(n):
+                fs[F_WGT, i] = np.float32(1.0)
+        _sample_at(n, texels, desc, u, fs, iscr, tx, res, not per_fragment, ul1, ul2, ufrac,
+                   ulin)
 
 
 # ----------------------------------------------------------------------------- environment
 @njit(**_JIT)
-def _depth_to_rgba(n, out, mode):
-    """A filtered depth value (out[0]) as LUMINANCE, INTENSITY or ALPHA (DEPTH_TEXTURE_MODE)."""
-    v = out[0]
+def _depth_to_rgba(n, res, u, mode):
+    """A filtered depth value (res[u, 0]) as LUMINANCE, INTENSITY or ALPHA."""
     for i in range(n):
-        x = v[i]
+        x = res[u, 0, i]
         if mode == 0:
-            out[1, i] = x
-            out[2, i] = x
-            out[3, i] = np.float32(1.0)
+            res[u, 1, i] = x
+            res[u, 2, i] = x
+            res[u, 3, i] = np.float32(1.0)
         elif mode == 1:
-            out[1, i] = x
-            out[2, i] = x
-            out[3, i] = x
+            res[u, 1, i] = x
+            res[u, 2, i] = x
+            res[u, 3, i] = x
         else:
-            out[3, i] = x
-            out[0, i] = np.float32(0.0)
-            out[1, i] = np.float32(0.0)
-            out[2, i] = np.float32(0.0)
+            res[u, 3, i] = x
+            res[u, 0, i] = np.float32(0.0)
+            res[u, 1, i] = np.float32(0.0)
+            res[u, 2, i] = np.float32(0.0)
 
 
 @njit(**_JIT)
-def _operand(n, src, channel, op, dst):
-    """dst = one channel of a combine argument: the source channel, 1 - it, its alpha..."""
-    if op == OP_COLOR:
-        s = src[channel]
+def _operand(n, src, u, channel, op, res, env, dst):
+    """env[dst] = one channel of a combine argument (Table 3.23): the source's channel,
+    1 - it, its alpha or 1 - alpha.  Sources TEXTURE / TEXTUREn read res, the others env."""
+    ch = channel if (op == OP_COLOR or op == OP_ONE_MINUS_COLOR) else 3
+    inv = op == OP_ONE_MINUS_COLOR or op == OP_ONE_MINUS_ALPHA
+    one = np.float32(1.0)
+    if src == SRC_TEXTURE or src >= SRC_TEXTURE0:
+        t = u if src == SRC_TEXTURE else src - SRC_TEXTURE0
         for i in range(n):
-            dst[i] = s[i]
-    elif op == OP_ONE_MINUS_COLOR:
-        s = src[channel]
-        for i in range(n):
-            dst[i] = np.float32(1.0) - s[i]
-    elif op == OP_ALPHA:
-        s = src[3]
-        for i in range(n):
-            dst[i] = s[i]
+            v = res[t, ch, i]
+            env[dst, i] = one - v if inv else v
     else:
-        s = src[3]
+        row = (E_CONST if src == SRC_CONSTANT else (E_PRIM if src == SRC_PRIMARY else E_CUR)) + ch
         for i in range(n):
-            dst[i] = np.float32(1.0) - s[i]
+            v = env[row, i]
+            env[dst, i] = one - v if inv else v
 
 
 @njit(**_JIT)
-def _source(code, u, rgba, prim, res, const):
-    if code == SRC_TEXTURE:
-        return res[u]
-    if code == SRC_CONSTANT:
-        return const
-    if code == SRC_PRIMARY:
-        return prim
-    if code == SRC_PREVIOUS:
-        return rgba
-    return res[code - SRC_TEXTURE0]
-
-
-@njit(**_JIT)
-def _combine_op(n, op, a0, a1, a2, scale, out):
-    """One channel of the combine function (Table 3.24), scaled and clamped."""
+def _combine_op(n, op, env, c, scale, dst):
+    """One channel of the combine function (Table 3.24) of env args, scaled, clamped."""
     one = np.float32(1.0)
     zero = np.float32(0.0)
-    if op == COMB_REPLACE:
-        for i in range(n):
-            out[i] = min(max(a0[i] * scale, zero), one)
-    elif op == COMB_MODULATE:
-        for i in range(n):
-            out[i] = min(max(a0[i] * a1[i] * scale, zero), one)
-    elif op == COMB_ADD:
-        for i in range(n):
-            out[i] = min(max((a0[i] + a1[i]) * scale, zero), one)
-    elif op == COMB_ADD_SIGNED:
-        for i in range(n):
-            out[i] = min(max((a0[i] + a1[i] - np.float32(0.5)) * scale, zero), one)
-    elif op == COMB_INTERPOLATE:
-        for i in range(n):
-            out[i] = min(max((a0[i] * a2[i] + a1[i] * (one - a2[i])) * scale, zero), one)
-    elif op == COMB_SUBTRACT:
-        for i in range(n):
-            out[i] = min(max((a0[i] - a1[i]) * scale, zero), one)
+    a0, a1, a2 = E_ARG + c, E_ARG + 4 + c, E_ARG + 8 + c
+    for i in range(n):
+        x, y, z = env[a0, i], env[a1, i], env[a2, i]
+        if op == COMB_REPLACE:
+            v = x
+        elif op == COMB_MODULATE:
+            v = x * y
+        elif op == COMB_ADD:
+            v = x + y
+        elif op == COMB_ADD_SIGNED:
+            v = x + y - np.float32(0.5)
+        elif op == COMB_INTERPOLATE:
+            v = x * z + y * (one - z)
+        else:
+            v = x - y
+        env[dst, i] = min(max(v * scale, zero), one)
 
 
 @njit(**_JIT)
-def combine_unit(n, u, rgba, prim, res, d, p, env):
-    """Apply unit u's texture environment to the running colour rgba (in place)."""
-    t = res[u]
-    fast = d[D_FAST_ENV]
-    if fast == ENV_MODULATE or fast == ENV_REPLACE:
-        mod = fast == ENV_MODULATE
+def combine_unit(n, off, u, rgba, res, desc, par, env):
+    """Apply unit u's texture environment to the running colour of fragments off.. :
+    in place on rgba for the fast modes, else through env's E_CUR rows."""
+    o = np.uintp(off)
+    fast = desc[u, D_FAST_ENV]
+    if fast == ENV_MODULATE:
         for c in range(4):
-            rc = rgba[c]
-            tc = t[c]
             for i in range(n):
-                rc[i] = rc[i] * tc[i] if mod else tc[i]
+                j = o + np.uintp(i)
+                rgba[c, j] = rgba[c, j] * res[u, c, i]
         return
-    const = env[12:16]
+    if fast == ENV_REPLACE:
+        for c in range(4):
+            for i in range(n):
+                rgba[c, o + np.uintp(i)] = res[u, c, i]
+        return
     for c in range(4):
-        v = p[P_ENV_COLOR + c]
-        cc = const[c]
+        v = par[u, P_ENV_COLOR + c]
         for i in range(n):
-            cc[i] = v
-    # arguments: env rows 0..3 arg0 (r, g, b, a), 4..7 arg1, 8..11 arg2
-    for k in range(6):
-        arg = k // 2
-        alpha = k & 1
-        src = _source(d[(D_SRC_A if alpha else D_SRC_RGB) + arg], u, rgba, prim, res, const)
-        op = d[(D_OP_A if alpha else D_OP_RGB) + arg]
-        for c in range(3 if not alpha else 1):
-            ch = 3 if alpha else c
-            _operand(n, src, ch, op, env[4 * arg + ch])
-    op_rgb = d[D_COMB_RGB]
-    dot3 = op_rgb == COMB_DOT3_RGB or op_rgb == COMB_DOT3_RGBA
-    if dot3:
-        one = np.float32(1.0)
-        zero = np.float32(0.0)
+            env[E_CUR + c, i] = rgba[c, o + np.uintp(i)]
+            env[E_CONST + c, i] = v
+    # arguments: rows E_ARG.. : arg0 (r, g, b, a), arg1, arg2
+    for k in range(3):
+        for c in range(3):
+            _operand(n, desc[u, D_SRC_RGB + k], u, c, desc[u, D_OP_RGB + k], res, env,
+                     E_ARG + 4 * k + c)
+        _operand(n, desc[u, D_SRC_A + k], u, 3, desc[u, D_OP_A + k], res, env, E_ARG + 4 * k + 3)
+    op_rgb = desc[u, D_COMB_RGB]
+    rgb_scale = np.float32(par[u, P_RGB_SCALE])
+    alpha_scale = np.float32(par[u, P_ALPHA_SCALE])
+    if op_rgb == COMB_DOT3_RGB or op_rgb == COMB_DOT3_RGBA:
         h = np.float32(0.5)
-        sc = np.float32(p[P_RGB_SCALE])
         for i in range(n):
             dot = np.float32(4.0) * ((env[0, i] - h) * (env[4, i] - h)
                                      + (env[1, i] - h) * (env[5, i] - h)
                                      + (env[2, i] - h) * (env[6, i] - h))
-            v = min(max(dot * sc, zero), one)
-            rgba[0, i] = v
-            rgba[1, i] = v
-            rgba[2, i] = v
+            v = min(max(dot * rgb_scale, np.float32(0.0)), np.float32(1.0))
+            env[E_CUR, i] = v
+            env[E_CUR + 1, i] = v
+            env[E_CUR + 2, i] = v
             if op_rgb == COMB_DOT3_RGBA:
-                rgba[3, i] = v
-    for c in range(3 if dot3 else 0, 4):
-        if c == 3 and op_rgb == COMB_DOT3_RGBA:
-            break
-        alpha = c == 3
-        _combine_op(n, d[D_COMB_A] if alpha else op_rgb, env[c], env[4 + c], env[8 + c],
-                    np.float32(p[P_ALPHA_SCALE] if alpha else p[P_RGB_SCALE]), rgba[c])
+                env[E_CUR + 3, i] = v
+    else:
+        for c in range(3):
+            _combine_op(n, op_rgb, env, c, rgb_scale, E_CUR + c)
+    if op_rgb != COMB_DOT3_RGBA:
+        _combine_op(n, desc[u, D_COMB_A], env, 3, alpha_scale, E_CUR + 3)
+    for c in range(4):
+        for i in range(n):
+            rgba[c, o + np.uintp(i)] = env[E_CUR + c, i]
 
 
 @njit(**_JIT)
 def apply_units(n, x0, y, rgba, var, planes, mask, fsi, fsf, tex_images, tex_desc, tex_params):
     """Combine each enabled unit's filtered texel with the fragment colours rgba (4, n),
-    in unit order (§3.8.13: unit 0's result is unit 1's PREVIOUS, ...)."""
+    in unit order (§3.8.13: unit 0's result is unit 1's PREVIOUS, ...), CHUNK fragments
+    at a time."""
     units = fsi[F.TEXTURE_UNITS_ON]
     if units == 0 or n <= 0:
         return
     texels = tex_images.view(np.uint32)
     nu = tex_desc.shape[0]
-    res = np.empty((nu, 4, n), np.float32)
-    fs = np.empty((NF, n), np.float32)
-    iscr = np.empty((NI, n), np.int32)
-    tx = np.empty(8 * n, np.uint32)
+    ch = min(n, CHUNK)
+    res = np.empty((nu, 4, ch), np.float32)
+    fs = np.empty((NF, ch), np.float32)
+    iscr = np.empty((NI, ch), np.int32)
+    tx = np.empty((8, ch), np.uint32)
+    generic = False
     need_primary = False
     for u in range(nu):
         if (units >> u) & 1:
-            d = tex_desc[u]
-            sample_unit(n, var, planes, texels, d, tex_params[u], res[u], fs, iscr, tx)
-            if d[D_DEPTH]:
-                _depth_to_rgba(n, res[u], d[D_DEPTH_MODE])
-            if d[D_USES_PRIMARY]:
+            if tex_desc[u, D_FAST_ENV] == ENV_GENERIC:
+                generic = True
+            if tex_desc[u, D_USES_PRIMARY]:
                 need_primary = True
-    prim = np.empty((4, n if need_primary else 1), np.float32)
-    if need_primary:
-        for c in range(4):
-            for i in range(n):
-                prim[c, i] = rgba[c, i]
-    env = fs[:NF_ENV]
-    for u in range(nu):
-        if (units >> u) & 1:
-            combine_unit(n, u, rgba, prim, res, tex_desc[u], tex_params[u], env)
+    env = np.empty((NE if generic else 1, ch), np.float32)
+    for off in range(0, n, ch):
+        m = min(ch, n - off)
+        for u in range(nu):
+            if (units >> u) & 1:
+                sample_unit(m, off, var, planes, texels, tex_desc, tex_params, u, res, fs,
+                            iscr, tx)
+                if tex_desc[u, D_DEPTH]:
+                    _depth_to_rgba(m, res, u, tex_desc[u, D_DEPTH_MODE])
+        if need_primary:
+            for c in range(4):
+                for i in range(m):
+                    env[E_PRIM + c, i] = rgba[c, np.uintp(off) + np.uintp(i)]
+        for u in range(nu):
+            if (units >> u) & 1:
+                combine_unit(m, off, u, rgba, res, tex_desc, tex_params, env)
