@@ -6,9 +6,9 @@ centre.  q or Esc ends the program.  The right mouse button opens a pop-up menu 
 submenu Color (red, green, blue) that sets the polygon's colour, and Quit.
 
     python examples/interactive_rotate.py          # a window (softgl's, or PyOpenGL's)
-    python -m softgl run examples/interactive_rotate.py --key r@0 --output rotate.png
-    python -m softgl run examples/interactive_rotate.py --frames 3 --key r@1 --menu 2@2 \\
-        --output rotate%d.png                      # one frame per key/menu choice
+    python -m softgl run --key r@0 --output rotate.png examples/interactive_rotate.py
+    python -m softgl run --frames 3 --key r@1 --menu 2@2 --output rotate%d.png \\
+        examples/interactive_rotate.py             # headless: one frame per event
 """
 try:
     from OpenGL.GL import *

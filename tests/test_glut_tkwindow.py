@@ -366,13 +366,14 @@ def close_window(display, window):
 class Program:
     """A GLUT program running in a window; its stdout lines as they come."""
 
-    def __init__(self, display, source, args, directory, script=None):
+    def __init__(self, display, source, args, directory, script=None, env=()):
         if script is None:
             script = directory / ("program_%d.py" % id(self))
             script.write_text(source, encoding="utf-8")
         env = dict(os.environ, DISPLAY=display, SOFTGL_WINDOW="tk",
                    PYTHONPATH=os.pathsep.join([str(PROJECT_ROOT)] + [
-                       p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
+                       p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]),
+                   **dict(env))
         self.proc = subprocess.Popen([sys.executable, "-u", str(script)] + list(args),
                                      stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                      stderr=subprocess.PIPE, text=True, env=env,
@@ -733,16 +734,19 @@ def test_example_turns_the_polygon_headless():
 
 
 def test_example_in_a_window(display, tmp_path):
-    program = Program(display, None, [], tmp_path, script=EXAMPLE)
+    # 64x64 (SOFTGL_SIZE) at (100, 100), as the headless test: the same compiled kernels
+    program = Program(display, None, [], tmp_path, script=EXAMPLE, env={"SOFTGL_SIZE": "64x64"})
     try:
-        shot = wait_for_pixels(display, {(100 + 125, 100 + 125): (255, 0, 0)}, timeout=90)
-        before = _polygon_mask(shot[100:350, 100:350])
+        # the first frame may wait for the compiled rasterizer (loaded from its cache)
+        shot = wait_for_pixels(display, {(132, 132): (255, 0, 0)}, timeout=240)
+        before = _polygon_mask(shot[100:164, 100:164])
+        assert 0.2 < before.mean() < 0.7, "the window is not at (100, 100)"
         xdotool(display, "mousemove", 110, 110)
         time.sleep(0.1)
         xdotool(display, "key", *["r"] * 9)
         deadline = time.monotonic() + 20
         while True:
-            after = _polygon_mask(screenshot(display)[100:350, 100:350])
+            after = _polygon_mask(screenshot(display)[100:164, 100:164])
             if (np.rot90(before) != after).mean() < 0.03:
                 break
             assert time.monotonic() < deadline, "the polygon did not turn by 90 degrees"
