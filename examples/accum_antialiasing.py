@@ -68,7 +68,7 @@ def acc_perspective(fovy, aspect, near, far, pixdx, pixdy, width, height):
 
 def material(r, g, b, shininess=40.0):
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, [r, g, b, 1.0])
-    glMaterialfv(GL_FRONT, GL_SPECULAR, [0.6, 0.6, 0.6, 1.0])
+    glMaterialfv(GL_FRONT, GL_SPECULAR, [0.3, 0.3, 0.3, 1.0])
     glMaterialf(GL_FRONT, GL_SHININESS, shininess)
 
 
@@ -78,7 +78,7 @@ def scene():
     glPushMatrix()
     glTranslatef(-0.9, 0.55, 0.0)
     glRotatef(55.0, 1.0, 0.2, 0.0)
-    material(0.9, 0.55, 0.15)
+    material(0.85, 0.55, 0.15)
     glutSolidTorus(0.17, 0.55, 16, 32)
     glPopMatrix()
     glPushMatrix()
@@ -159,9 +159,11 @@ def init():
     glEnable(GL_LIGHTING)
     glEnable(GL_LIGHT0)
     glEnable(GL_NORMALIZE)
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, [1.0, 1.0, 1.0, 1.0])
+    # Light and materials keep every colour below full intensity: Mesa's 16-bit accumulation
+    # buffer wraps around when N passes of 1/N of a fully saturated channel add up to 1.
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, [0.7, 0.7, 0.7, 1.0])
     glLightfv(GL_LIGHT0, GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, [0.25, 0.25, 0.25, 1.0])
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, [0.15, 0.15, 0.15, 1.0])
 
 
 glutInit(sys.argv)
