@@ -53,6 +53,7 @@ WRAP_REPEAT, WRAP_CLAMP = 0, 1
 WRAPS = {"repeat": WRAP_REPEAT, "clamp": WRAP_CLAMP}
 MAX_SIZE = 2048                      # texels per side
 GRADIENT_LIMIT = 1e30                # gradients beyond this are clamped (float32 range)
+_TEXTURE_GRADIENTS = {}              # (texture, image version, ...) -> (texture, gradients)
 
 
 class BumpMap:
@@ -72,10 +73,19 @@ class BumpMap:
 
     def gradients(self):
         """float32 (h, w, 2): scale * (dT/ds, dT/dt) per texel."""
-        if self.texture is not None and self._source_version != self.texture.image_version:
-            self._heights = texture_heights(self.texture)
-            self._source_version = self.texture.image_version
-            self._gradients = None
+        obj = self.texture
+        if obj is not None and self._source_version != obj.image_version:
+            # a texture's gradients are kept across set_bump_map calls (one per frame is
+            # the usual pattern) until its image changes
+            key = (id(obj), obj.image_version, obj.base_level, self.scale, self.wrap)
+            hit = _TEXTURE_GRADIENTS.get(key)
+            if hit is None or hit[0] is not obj:
+                hit = (obj, gradient_map(texture_heights(obj), self.scale, self.wrap))
+                if len(_TEXTURE_GRADIENTS) >= 8:
+                    _TEXTURE_GRADIENTS.clear()
+                _TEXTURE_GRADIENTS[key] = hit
+            self._gradients = hit[1]
+            self._source_version = obj.image_version
             self.version += 1
         if self._gradients is None:
             self._gradients = gradient_map(self._heights, self.scale, self.wrap)
