@@ -96,3 +96,44 @@ def test_bad_arguments_and_hostile_points():
         T.wood(4, light=(1, 2))
     out = T.wood_at(np.array([[np.nan, np.inf, -1e300], [1e300, 0, 0]]))
     assert np.isfinite(out).all()
+
+
+def test_wood_array_is_ready_for_glteximage3d_with_object_linear_texgen():
+    # a 16x8 window whose pixel centres are the texel centres of slice k = 2: with
+    # OBJECT_LINEAR planes s = (x + 1) / 2, t = (y + 1) / 2, r = (z + 1) / 2 and
+    # GL_NEAREST, the image is that slice (rows bottom-up, as the array's j)
+    import softgl
+    from softgl.GL import (GL_CLAMP_TO_EDGE, GL_NEAREST, GL_OBJECT_LINEAR, GL_OBJECT_PLANE,
+                           GL_QUADS, GL_R, GL_REPLACE, GL_RGB, GL_S, GL_T, GL_TEXTURE_3D,
+                           GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_TEXTURE_GEN_MODE,
+                           GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
+                           GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_FILTER, GL_TEXTURE_WRAP_R,
+                           GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_UNPACK_ALIGNMENT,
+                           GL_UNSIGNED_BYTE, glBegin, glBindTexture, glEnable, glEnd,
+                           glGenTextures, glPixelStorei, glReadPixels, glTexEnvi, glTexGenfv,
+                           glTexGeni, glTexImage3D, glTexParameteri, glVertex3f)
+    d, h, w = 4, 8, 16
+    tex = T.wood((d, h, w), rings=2.0, seed=1)
+    softgl.offscreen(w, h)
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    glBindTexture(GL_TEXTURE_3D, glGenTextures(1))
+    for p in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
+        glTexParameteri(GL_TEXTURE_3D, p, GL_NEAREST)
+    for p in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
+        glTexParameteri(GL_TEXTURE_3D, p, GL_CLAMP_TO_EDGE)
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB, w, h, d, 0, GL_RGB, GL_UNSIGNED_BYTE, tex)
+    glEnable(GL_TEXTURE_3D)
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+    for coord, cap, plane in ((GL_S, GL_TEXTURE_GEN_S, [0.5, 0, 0, 0.5]),
+                              (GL_T, GL_TEXTURE_GEN_T, [0, 0.5, 0, 0.5]),
+                              (GL_R, GL_TEXTURE_GEN_R, [0, 0, 0.5, 0.5])):
+        glTexGeni(coord, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR)
+        glTexGenfv(coord, GL_OBJECT_PLANE, plane)
+        glEnable(cap)
+    z = 2 * (2 + 0.5) / d - 1
+    glBegin(GL_QUADS)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        glVertex3f(x, y, z)
+    glEnd()
+    img = np.frombuffer(glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE), np.uint8)
+    assert np.array_equal(img.reshape(h, w, 3), tex[2])
