@@ -278,3 +278,26 @@ def test_cube_map_coordinates_interpolated_across_faces(gl):
             compared += 1
             assert np.abs(got[j, i] - want.astype(int)).max() <= 1, (d, got[j, i], want)
     assert compared > 300
+
+
+def test_new_texture_objects_never_show_a_deleted_ones_texels(gl):
+    """Texture objects created and deleted in turn (Python reuses their memory, so their
+    id()s repeat): each draw shows its own texel and format, never a cached earlier one."""
+    pixel_ortho(gl)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    rng = np.random.default_rng(19)
+    for k in range(12):
+        fmt = ("RGBA", "LUMINANCE")[k % 2]
+        texel = rng.integers(0, 256, 4, dtype=np.uint8)
+        name = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, getattr(gl, "GL_" + fmt), 1, 1, 0,
+                        getattr(gl, "GL_" + fmt), gl.GL_UNSIGNED_BYTE,
+                        texel if fmt == "RGBA" else texel[:1])
+        draw_quad(gl, (0.2, 0.8), (0.2, 0.8))
+        want = texel if fmt == "RGBA" else [texel[0]] * 3 + [255]
+        assert (read_rgba(gl)[N // 2, N // 2] == want).all(), k
+        gl.glDeleteTextures([name])

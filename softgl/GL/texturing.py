@@ -19,6 +19,7 @@ texture environment and texture coordinate generation, with PyOpenGL's conventio
   (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0), so every glCompressedTex* call is
   GL_INVALID_ENUM.
 """
+import itertools
 import math
 import weakref
 
@@ -89,10 +90,17 @@ def proxy_object(ctx, proxy_target):
     return obj
 
 
+_VERSIONS = itertools.count(1)
+
+
 def _changed(ctx, obj, images=False):
-    obj.version += 1
+    # Versions come from one global counter, not per object: the texture stage caches
+    # its packed arguments under (id(obj), version, image_version), and a deleted
+    # object's id is reused by the next one created, whose per-object counts would
+    # repeat the old ones and hit the stale entry (another texture's texels and format).
+    obj.version = next(_VERSIONS)
     if images:
-        obj.image_version += 1
+        obj.image_version = obj.version
     touch(ctx)
 
 
@@ -540,6 +548,13 @@ def _copy_tex_image(op, dims, target, level, internal_format, x, y, sizes, borde
     sizes = [int(s) for s in sizes]
     args = (target, level, internal_format, x, y) + tuple(sizes) + (border,)
     if target in PROXY_OF:
+        fail(GL_INVALID_ENUM, op, args)
+        return
+    if (target in IMAGE_TARGETS[dims] and 0 <= level <= _max_level(target) and border in (0, 1)
+            and (internal_format not in TI.INTERNAL_FORMATS or internal_format in (1, 2, 3, 4))):
+        # Mesa checks glCopyTexImage's internal format after target, level and border but
+        # before the sizes, and rejects unknown formats and the component counts 1-4 (not
+        # allowed here, unlike glTexImage) with INVALID_ENUM, not INVALID_VALUE (Mesa 22)
         fail(GL_INVALID_ENUM, op, args)
         return
     err, _ = _check_image(op, dims, target, level, internal_format, sizes, border, None, None,
