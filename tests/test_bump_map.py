@@ -137,8 +137,11 @@ def test_ramp_along_t_and_back_faces():
     assert np.abs(red() - diffuse((0.0, math.sin(TILT), math.cos(TILT)), light)).max() <= 1.0
 
 
-def sphere_image(bump):
+def sphere_image(bump, watch=None):
     softgl.offscreen(48, 48)
+    if watch is not None:
+        import softgl.inspect as inspect
+        inspect.watch_pixel(*watch)
     glClearColor(0, 0, 0, 1)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
     glEnable(GL_DEPTH_TEST)
@@ -206,3 +209,13 @@ def test_hostile_values_do_not_crash():
     glEnd()
     img = red()
     assert np.isfinite(img).all()
+
+
+def test_watched_pixel_leaves_bump_mapping_alone():
+    # the inspector's records sit in fsf before the bump map's block
+    import softgl.inspect as inspect
+    rough = np.random.default_rng(2).uniform(0, 1, (16, 32))
+    plain = sphere_image(rough)
+    watched = sphere_image(rough, watch=(24, 24))
+    assert len(inspect.fragments(current=True)) > 0
+    assert np.array_equal(watched, plain)
