@@ -219,3 +219,29 @@ def test_watched_pixel_leaves_bump_mapping_alone():
     watched = sphere_image(rough, watch=(24, 24))
     assert len(inspect.fragments(current=True)) > 0
     assert np.array_equal(watched, plain)
+
+
+def test_with_a_colour_texture_and_another_unit():
+    # unit 0 modulates with a uniform grey texture; the bump map reads unit 1's
+    # coordinates (glMultiTexCoord), which run along s as in test_linear_ramp_tilts_normal
+    light = (1.0, 0.0, 1.0)
+    w = 64
+    scale = 2.0 * math.tan(TILT) * (w - 1) / w
+    setup_scene(light)
+    glBindTexture(GL_TEXTURE_2D, glGenTextures(1))
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 np.full((2, 2, 3), 128, np.uint8))
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+    glEnable(GL_TEXTURE_2D)
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+    softgl.set_bump_map(ramp(w), scale=scale, wrap="clamp", unit=1)
+    glBegin(GL_QUADS)
+    glNormal3f(0, 0, 1)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        glMultiTexCoord2f(GL_TEXTURE0, 0.3, 0.9)      # unit 0: one grey texel everywhere
+        glMultiTexCoord2f(GL_TEXTURE1, (x + 1) / 2, (y + 1) / 2)
+        glVertex2f(x, y)
+    glEnd()
+    lit = diffuse((-math.sin(TILT), 0.0, math.cos(TILT)), light) / 255.0
+    assert np.abs(red() - 255.0 * lit * (128 / 255.0)).max() <= 1.0
