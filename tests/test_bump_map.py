@@ -245,3 +245,29 @@ def test_with_a_colour_texture_and_another_unit():
     glEnd()
     lit = diffuse((-math.sin(TILT), 0.0, math.cos(TILT)), light) / 255.0
     assert np.abs(red() - 255.0 * lit * (128 / 255.0)).max() <= 1.0
+
+
+def test_tilted_plane_in_perspective():
+    # the ramp quad turned 50 degrees about y and seen in perspective: s is no longer
+    # affine in window space, yet every fragment must get the same tilted normal
+    # R_y(50) (-sin T, 0, cos T), i.e. one colour all over
+    light = (-0.5, 0.2, 1.0)
+    w = 64
+    scale = 2.0 * math.tan(TILT) * (w - 1) / w
+    setup_scene(light)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(60, 1, 0.5, 10)
+    glMatrixMode(GL_MODELVIEW)
+    glTranslatef(0, 0, -2.2)
+    glRotatef(50, 0, 1, 0)
+    softgl.set_bump_map(ramp(w), scale=scale, wrap="clamp")
+    quad()
+    a = math.radians(50)
+    nx, nz = -math.sin(TILT), math.cos(TILT)
+    expected = diffuse((nx * math.cos(a) + nz * math.sin(a), 0.0,
+                        -nx * math.sin(a) + nz * math.cos(a)), light)
+    img = red()
+    covered = img > 0
+    assert covered.sum() > 200
+    assert np.abs(img[covered] - expected).max() <= 1.0, (expected, np.unique(img[covered]))
