@@ -306,3 +306,25 @@ def test_four_units_chain_in_order(gl):
     c, a = c * (1 - it) + np.array(env_colour[:3]) * it, a * (1 - it) + env_colour[3] * it
     got = read_rgba(gl)
     assert np.abs(got - unorm8(np.append(c, a))).max() <= 1
+
+
+# Table 3.21: the texture source colour (Cs, As) a combiner sees per base format
+CANONICAL = {"ALPHA": ([0, 0, 0], TEX_A), "LUMINANCE": ([TEX_L] * 3, 1.0),
+             "LUMINANCE_ALPHA": ([TEX_L] * 3, TEX_A), "INTENSITY": ([TEX_I] * 3, TEX_I),
+             "RGB": (list(TEX_RGB), 1.0), "RGBA": (list(TEX_RGB), TEX_A)}
+
+
+@pytest.mark.parametrize("base", FORMATS)
+def test_combine_texture_source_per_base_format(gl, base):
+    """GL_COMBINE sees a texture as Table 3.21 maps it: REPLACE of TEXTURE for RGB and
+    alpha, and ADD of the primary colour for both (so a missing component shows)."""
+    texture_1x1(gl, base)
+    set_combine(gl, "REPLACE", "REPLACE", ["TEXTURE"], ["SRC_COLOR"], ["TEXTURE"],
+                ["SRC_ALPHA"], 1, 1)
+    draw(gl, (0.0, 0.0, 0.0, 0.0))
+    cs, as_ = CANONICAL[base]
+    assert np.abs(read_rgba(gl) - unorm8(list(cs) + [as_])).max() <= 1
+    set_combine(gl, "SUBTRACT", "SUBTRACT", ["PRIMARY_COLOR", "TEXTURE"], ["SRC_COLOR"] * 2,
+                ["PRIMARY_COLOR", "TEXTURE"], ["SRC_ALPHA"] * 2, 1, 1)
+    draw(gl, (1.0, 1.0, 1.0, 1.0))
+    assert np.abs(read_rgba(gl) - unorm8([1 - c for c in cs] + [1 - as_])).max() <= 1

@@ -82,6 +82,16 @@ def draw_plane(gl):
 
 def plane_lambda(size):
     """(λ of every pixel centre, inside mask) for the plane with a size² base level."""
+    return _plane(size)[0::3]
+
+
+def plane_coordinates():
+    """(s, t, inside mask) of every pixel centre on the plane."""
+    lam, s, t, inside = _plane(1)
+    return s, t, inside
+
+
+def _plane(size):
     P = frustum_matrix(*FRUSTUM)
     win, vals = [], []
     for x, y, z, s, t in PLANE:
@@ -109,7 +119,7 @@ def plane_lambda(size):
         a, b = win[k], win[(k + 1) % 4]
         e = (b[0] - a[0]) * (ys - a[1]) - (b[1] - a[1]) * (xs - a[0])
         inside &= e / math.hypot(*(b - a)) > 1.0
-    return lam, inside
+    return lam, s, t, inside
 
 
 def test_perspective_plane_nearest_mipmap_nearest_levels(gl):
@@ -284,3 +294,57 @@ def test_magnification_minification_switch_over(gl, minf, magf, lam, expect):
     diff = np.abs(img - R.unorm8(want)).max(axis=-1)
     assert ok.mean() > 0.8
     assert (diff[ok] <= 1).all(), (np.argwhere((diff > 1) & ok)[:5], diff.max())
+
+
+# each case lands on another level than a wrong ρ would: max(|a|, |c|) instead of the
+# hypotenuse (first two), the derivatives of u along x and y combined (third), the width
+# standing in for the height (first), and one more general case
+@pytest.mark.parametrize("a,b,c,d", [(1.2, 0.3, 1.2, 0.2), (0.5, 2.2, 0.3, -2.1),
+                                     (2.3, 2.3, 0.1, 0.1), (-3.1, 1.2, 0.7, -0.2)])
+def test_rho_is_the_larger_footprint_axis_of_a_non_square_texture(gl, a, b, c, d):
+    """A 32x8 texture (levels 32x8 ... 1x1, q = 5) under s = s0 + (a x + b y) / 32,
+    t = t0 + (c x + d y) / 8 in texels per pixel: u_x = a, u_y = b, v_x = c, v_y = d and
+    ρ = max(sqrt(a² + c²), sqrt(b² + d²)) (not a max of single derivatives)."""
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    w, h, k = 32, 8, 0
+    while True:
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, k, gl.GL_RGBA, w, h, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, np.tile(LEVEL_COLORS[k], (h, w, 1)))
+        if w == h == 1:
+            break
+        w, h, k = max(w // 2, 1), max(h // 2, 1), k + 1
+    assert k == 5
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    filters(gl, "NEAREST_MIPMAP_NEAREST", "NEAREST")
+    pixel_ortho(gl)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((0, 0), (N, 0), (N, N), (0, N)):
+        gl.glTexCoord2f(0.1 + (a * x + b * y) / 32, 0.2 + (c * x + d * y) / 8)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    lam = math.log2(max(math.hypot(a, c), math.hypot(b, d)))
+    assert abs((lam - 0.5) - round(lam - 0.5)) > 0.02          # clear of a level boundary
+    assert_flat(read_rgba(gl), LEVEL_COLORS[R.mipmap_nearest_level(lam, 0, 5)])
+
+
+def test_perspective_correct_texel_lookup(gl):
+    """NEAREST on a random 64x64 level 0 (MIN and MAG NEAREST, one level): on the
+    receding plane each pixel shows the texel at s = S/Q, t = T/Q (§3.8.8 with the
+    perspective-correct coordinates of §3.5.1), not at affinely interpolated ones."""
+    level0 = np.random.default_rng(22).integers(0, 256, (64, 64, 4), dtype=np.uint8)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 64, 64, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, level0)
+    filters(gl, "NEAREST", "NEAREST")
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    draw_plane(gl)
+    got = read_rgba(gl)
+    s, t, inside = plane_coordinates()
+    u, v = (s % 1.0) * 64, (t % 1.0) * 64
+    ok = inside & (np.abs(u - np.round(u)) > 0.02) & (np.abs(v - np.round(v)) > 0.02)
+    want = level0[np.floor(v).astype(int) % 64, np.floor(u).astype(int) % 64]
+    assert ok.sum() > 1000
+    bad = np.argwhere(ok & (np.abs(got - want).max(axis=-1) > 1))
+    assert bad.size == 0, bad[:5]

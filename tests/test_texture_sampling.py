@@ -134,21 +134,25 @@ def test_border_colour_far_outside(gl, wrap):
     assert np.abs(got - R.unorm8(want)).max() <= 1
 
 
+@pytest.mark.parametrize("filt", ["NEAREST", "LINEAR"])
 @pytest.mark.parametrize("wrap", ["CLAMP", "CLAMP_TO_BORDER", "CLAMP_TO_EDGE", "REPEAT"])
-def test_bordered_image(gl, wrap):
+def test_bordered_image(gl, wrap, filt):
     """A 4x4 image with a one-texel border (6x6 texels given): CLAMP and CLAMP_TO_BORDER
     filter with the border texels (not the border colour), CLAMP_TO_EDGE and REPEAT never
     touch them (§3.8.7)."""
     full = random_texels((6, 6), 14)
-    setup_texture(gl, gl.GL_TEXTURE_2D, "LINEAR", wrap, (1.0, 0.0, 1.0, 0.0))
+    setup_texture(gl, gl.GL_TEXTURE_2D, filt, wrap, (1.0, 0.0, 1.0, 0.0))
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 6, 6, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
                     full)
     draw_quad(gl, (-0.4, 1.35), (-0.3, 1.2))
     s = centres(-0.4, 1.35)[None, :]
     t = centres(-0.3, 1.2)[:, None]
-    want = R.sample(full[None] / 255.0, (s, t), (getattr(R, wrap),) * 2, R.LINEAR,
+    want = R.sample(full[None] / 255.0, (s, t), (getattr(R, wrap),) * 2, getattr(R, filt),
                     (1.0, 0.0, 1.0, 0.0), bordered=True)
-    check(read_rgba(gl), want, np.ones((N, N), bool))
+    ok = np.ones((N, N), bool)
+    if filt == "NEAREST":
+        ok = not_a_tie(s, 4, wrap) & not_a_tie(t, 4, wrap)
+    check(read_rgba(gl), want, ok)
 
 
 @pytest.mark.parametrize("filt", ["NEAREST", "LINEAR"])
