@@ -1,15 +1,16 @@
 """softgl.GLUT in real windows (softgl.GLUT.tkwindow), under an Xvfb X server of its own.
 
 GLUT programs run in subprocesses with SOFTGL_WINDOW=tk and print what their callbacks
-receive; xdotool sends real X keyboard and mouse input, screenshots of the X screen
-(Pillow's ImageGrab) show what the windows display, and WM_DELETE_WINDOW messages (sent
-as a window manager would) close windows.  Needs the Debian packages xvfb and xdotool.
+receive.  The tests talk to the X server from Python with python-xlib (the `test` extra):
+real keyboard and mouse input through the XTEST extension, window search by title,
+geometry and resizing, and WM_DELETE_WINDOW messages (sent as a window manager would)
+that close windows; screenshots of the X screen (Pillow's ImageGrab) show what the
+windows display.  Needs the Debian package xvfb (the Xvfb server) besides the Python
+packages; without it the window tests fail, they are not skipped.
 
 The window programs draw with glClear (and scissored clears) only, so they do not wait
 for the rasterizer's compiled kernels; the example test draws polygons.
 """
-import ctypes
-import ctypes.util
 import os
 import queue
 import select
@@ -23,10 +24,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+try:
+    from Xlib import X, XK, Xatom, error as xerror
+    from Xlib.display import Display as XDisplay
+    from Xlib.protocol import event as xevent
+except ImportError:         # the x11 fixture says so; the headless example test runs without
+    XDisplay = None
+
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 EXAMPLE = PROJECT_ROOT / "examples" / "interactive_rotate.py"
 SCREEN = (400, 360)
-INSTALL_HINT = "apt-get install xvfb xdotool (Debian/Ubuntu packages)"
+INSTALL_HINT = "apt-get install xvfb (the Debian/Ubuntu package)"
 
 # ---------------------------------------------------------------- the GLUT programs
 # Window 1: double-buffered 64x48 at (20, 30), every callback, a menu on the right button
@@ -245,7 +253,7 @@ print("not reached", flush=True)
 '''
 
 
-# ---------------------------------------------------------------- X server and tools
+# ---------------------------------------------------------------- the X server
 def _require(tool):
     path = shutil.which(tool)
     if path is None:
@@ -256,7 +264,6 @@ def _require(tool):
 @pytest.fixture(scope="module")
 def display():
     """An Xvfb server on a free display number (Xvfb picks it: -displayfd)."""
-    _require("xdotool")
     xvfb = _require("Xvfb")
     from PIL import features
     if not features.check("xcb"):
@@ -289,24 +296,142 @@ def display():
         proc.kill()
 
 
-def xdotool(display, *args):
-    """Run xdotool on the display; its output."""
-    done = subprocess.run(["xdotool"] + [str(a) for a in args], capture_output=True, text=True,
-                          env=dict(os.environ, DISPLAY=display), timeout=15)
-    return done.stdout
+@pytest.fixture(scope="module")
+def x11(display):
+    """A python-xlib connection to the test's X server (see XClient)."""
+    if XDisplay is None:
+        pytest.fail("python-xlib is not installed; the window tests need it: "
+                    "pip install -e '.[test]'")
+    client = XClient(display)
+    yield client
+    client.close()
 
 
-def find_window(display, title):
-    ids = xdotool(display, "search", "--name", "^%s$" % title).split()
-    assert len(ids) == 1, "windows named %r: %s" % (title, ids)
-    return int(ids[0])
+class XClient:
+    """What the tests do to the X server, as a user and a window manager would: keyboard and
+    mouse input through the XTEST extension (as xdotool sends it: the server takes it for
+    real device input), window search by title, geometry, resizing and WM_DELETE_WINDOW.
 
+    Key names are X keysym names (r, Escape, F1, Left, Prior, ...) or the modifier aliases
+    ctrl, shift, alt, super, meta; a chord joins names with "+" (shift+a, ctrl+b)."""
 
-def geometry(display, window):
-    out = xdotool(display, "getwindowgeometry", window).split()
-    x, y = out[out.index("Position:") + 1].split(",")
-    w, h = out[out.index("Geometry:") + 1].split("x")
-    return int(x), int(y), int(w), int(h)
+    KEY_DELAY = 0.012            # xdotool key's default --delay, between key strokes
+    CLICK_DELAY = 0.012          # xdotool click: between the press and the release
+    ALIASES = {"ctrl": "Control_L", "control": "Control_L", "shift": "Shift_L",
+               "alt": "Alt_L", "super": "Super_L", "meta": "Meta_L"}
+
+    def __init__(self, name):
+        self.display = XDisplay(name)
+        if not self.display.has_extension("XTEST"):
+            self.display.close()
+            pytest.fail("the X server %s has no XTEST extension for synthetic input" % name)
+        self.root = self.display.screen().root
+
+    def close(self):
+        self.display.close()
+
+    # ------------------------------------------------------------ keyboard
+    def _keycode(self, name):
+        """The keycode of keysym `name` and whether it needs shift (its level 2)."""
+        keysym = XK.string_to_keysym(self.ALIASES.get(name.lower(), name))
+        for code, index in self.display.keysym_to_keycodes(keysym) if keysym else ():
+            if index in (0, 1):          # sorted by index: the unshifted level comes first
+                return code, index == 1
+        raise ValueError("no key for the keysym %r in the X server's keyboard map" % name)
+
+    def _chord(self, chord):
+        """The keycodes to hold for a chord, in press order (shift added where needed)."""
+        codes = []
+        for name in chord.split("+"):
+            code, shifted = self._keycode(name)
+            if shifted:
+                codes.append(self._keycode("Shift_L")[0])
+            codes.append(code)
+        return list(dict.fromkeys(codes))
+
+    def key_down(self, chord):
+        for code in self._chord(chord):
+            self.display.xtest_fake_input(X.KeyPress, code)
+        self.display.sync()
+
+    def key_up(self, chord):
+        for code in reversed(self._chord(chord)):
+            self.display.xtest_fake_input(X.KeyRelease, code)
+        self.display.sync()
+
+    def key(self, *chords, delay=KEY_DELAY):
+        """Press and release each chord in turn (xdotool key)."""
+        for chord in chords:
+            self.key_down(chord)
+            time.sleep(delay / 2)
+            self.key_up(chord)
+            time.sleep(delay / 2)
+
+    # ------------------------------------------------------------ mouse
+    def move(self, x, y):
+        """The pointer to (x, y) on the screen (xdotool mousemove)."""
+        self.display.xtest_fake_input(X.MotionNotify, detail=0, root=self.root, x=x, y=y)
+        self.display.sync()
+
+    def button_down(self, button):
+        self.display.xtest_fake_input(X.ButtonPress, button)
+        self.display.sync()
+
+    def button_up(self, button):
+        self.display.xtest_fake_input(X.ButtonRelease, button)
+        self.display.sync()
+
+    def click(self, button):
+        """Press and release `button` where the pointer is (4/5: wheel up/down)."""
+        self.button_down(button)
+        time.sleep(self.CLICK_DELAY)
+        self.button_up(button)
+
+    # ------------------------------------------------------------ windows
+    def _names(self, window):
+        names = set()
+        for prop in (self.display.get_atom("_NET_WM_NAME"), Xatom.WM_NAME):
+            value = window.get_full_text_property(prop)
+            if value is not None:
+                names.add(value if isinstance(value, str) else value.decode("latin-1"))
+        return names
+
+    def find_windows(self, title):
+        """Every window (at any depth) whose WM_NAME or _NET_WM_NAME is `title`."""
+        found, pending = [], [self.root]
+        while pending:
+            window = pending.pop()
+            try:
+                if window is not self.root and title in self._names(window):
+                    found.append(window)
+                pending.extend(window.query_tree().children)
+            except xerror.BadWindow:     # gone while we looked
+                pass
+        return found
+
+    def find_window(self, title):
+        windows = self.find_windows(title)
+        assert len(windows) == 1, "windows named %r: %s" % (title, [w.id for w in windows])
+        return windows[0]
+
+    def geometry(self, window):
+        """(x, y, width, height): the window's position on the screen and its size."""
+        size = window.get_geometry()
+        origin = self.root.translate_coords(window, 0, 0)
+        return origin.x, origin.y, size.width, size.height
+
+    def resize(self, window, width, height):
+        """Resize the window, as the user does by its frame (xdotool windowsize)."""
+        window.configure(width=width, height=height)
+        self.display.sync()
+
+    def close_window(self, window):
+        """Send WM_DELETE_WINDOW to a toplevel, as a window manager's close button does."""
+        message = xevent.ClientMessage(
+            window=window, client_type=self.display.get_atom("WM_PROTOCOLS"),
+            data=(32, [self.display.get_atom("WM_DELETE_WINDOW"), X.CurrentTime, 0, 0, 0]))
+        window.send_event(message, event_mask=0)
+        self.display.sync()
 
 
 def screenshot(display):
@@ -327,40 +452,6 @@ def wait_for_pixels(display, expected, timeout=10.0):
             raise AssertionError("screen pixels %s, expected %s" % (
                 wrong, {p: expected[p] for p in wrong}))
         time.sleep(0.05)
-
-
-class _XClientMessageEvent(ctypes.Structure):
-    _fields_ = [("type", ctypes.c_int), ("serial", ctypes.c_ulong),
-                ("send_event", ctypes.c_int), ("display", ctypes.c_void_p),
-                ("window", ctypes.c_ulong), ("message_type", ctypes.c_ulong),
-                ("format", ctypes.c_int), ("data", ctypes.c_long * 5)]
-
-
-class _XEvent(ctypes.Union):
-    _fields_ = [("xclient", _XClientMessageEvent), ("pad", ctypes.c_long * 24)]
-
-
-def close_window(display, window):
-    """Send WM_DELETE_WINDOW to a toplevel, as a window manager's close button does."""
-    x11 = ctypes.CDLL(ctypes.util.find_library("X11") or "libX11.so.6")
-    x11.XOpenDisplay.restype = ctypes.c_void_p
-    x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
-    x11.XInternAtom.restype = ctypes.c_ulong
-    x11.XInternAtom.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int]
-    x11.XSendEvent.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.c_int, ctypes.c_long,
-                               ctypes.POINTER(_XEvent)]
-    x11.XFlush.argtypes = x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
-    dpy = x11.XOpenDisplay(display.encode())
-    assert dpy, "cannot open display %s" % display
-    event = _XEvent()
-    event.xclient.type = 33                      # ClientMessage
-    event.xclient.window = window
-    event.xclient.message_type = x11.XInternAtom(dpy, b"WM_PROTOCOLS", 0)
-    event.xclient.format = 32
-    event.xclient.data[0] = x11.XInternAtom(dpy, b"WM_DELETE_WINDOW", 0)
-    x11.XSendEvent(dpy, window, 0, 0, ctypes.byref(event))
-    x11.XFlush(dpy)
-    x11.XCloseDisplay(dpy)
 
 
 class Program:
@@ -489,114 +580,117 @@ def app(display, tmp_path_factory):
         program.kill()
 
 
-def point_at(display, origin, x, y):
-    xdotool(display, "mousemove", origin[0] + x, origin[1] + y)
+def point_at(x11, origin, x, y):
+    x11.move(origin[0] + x, origin[1] + y)
     time.sleep(0.1)
 
 
 # ---------------------------------------------------------------- the tests
-def test_windows_show_their_frames_and_redisplay(app, display):
+def test_windows_show_their_frames_and_redisplay(app, display, x11):
     app.drain()
-    point_at(display, W1, 10, 5)
-    xdotool(display, "key", "c")
+    point_at(x11, W1, 10, 5)
+    x11.key("c")
     _, width, height, color = app.expect("display1")
     assert (width, height) == ("64", "48")
     shot = wait_for_pixels(display, frame_pixels(int(color)))
     assert tuple(shot[W1[1] + 2, W1[0] + 4]) != YELLOW      # the corner is not at the top
     assert tuple(shot[W2[1] + 20, W2[0] + 20]) == GREEN     # window 2: its own clear colour
     assert tuple(shot[SUB[1] + 6, SUB[0] + 8]) == MAGENTA   # the subwindow inside window 1
-    xdotool(display, "key", "c")
+    x11.key("c")
     _, _, _, color2 = app.expect("display1")
     assert int(color2) == int(color) % 3 + 1
     wait_for_pixels(display, frame_pixels(int(color2)))
 
 
-def test_redisplay_is_coalesced(app, display):
+def test_redisplay_is_coalesced(app, x11):
     app.drain()
-    point_at(display, W1, 10, 5)
-    xdotool(display, "key", "m")
+    point_at(x11, W1, 10, 5)
+    x11.key("m")
     app.expect("posted")
-    xdotool(display, "key", "n")
+    x11.key("n")
     lines = app.until("marker")
     assert sum(1 for line in lines if line.startswith("display1")) == 1, lines
 
 
-def test_keyboard_special_keys_and_modifiers(app, display):
+def test_keyboard_special_keys_and_modifiers(app, x11):
     app.drain()
-    point_at(display, W1, 10, 5)
-    xdotool(display, "key", "a")
+    point_at(x11, W1, 10, 5)
+    x11.key("a")
     assert app.expect("key ") == ["key", "1", "b'a'", "10", "5", "0"]
     assert app.expect("keyup") == ["keyup", "1", "b'a'", "10", "5"]
-    xdotool(display, "key", "shift+a")
+    x11.key("shift+a")
     assert app.expect("key ") == ["key", "1", "b'A'", "10", "5", "1"]
-    xdotool(display, "key", "ctrl+b")
+    x11.key("ctrl+b")
     assert app.expect("key ") == ["key", "1", "b'\\x02'", "10", "5", "2"]
-    xdotool(display, "key", "Escape", "Return", "Delete")
+    x11.key("Escape", "Return", "Delete")
     assert app.expect("key ")[2] == "b'\\x1b'"
     assert app.expect("key ")[2] == "b'\\r'"
     assert app.expect("key ")[2] == "b'\\x7f'"
     keys = ["F1", "F12", "Left", "Up", "Right", "Down", "Prior", "Next", "Home", "End",
             "Insert"]
     codes = [1, 12, 100, 101, 102, 103, 104, 105, 106, 107, 108]
-    xdotool(display, "key", *keys)
+    x11.key(*keys)
     for code in codes:
         assert app.expect("special") == ["special", "1", str(code), "10", "5", "0"]
-    xdotool(display, "key", "shift+F2")
+    x11.key("shift+F2")
     assert app.expect("special 1 2 ") == ["special", "1", "2", "10", "5", "1"]
-    point_at(display, W2, 3, 7)
-    xdotool(display, "key", "z")
+    point_at(x11, W2, 3, 7)
+    x11.key("z")
     assert app.expect("key ") == ["key", "2", "b'z'", "3", "7", "0"]
 
 
-def test_mouse_buttons_wheel_motion_and_entry(app, display):
+def test_mouse_buttons_wheel_motion_and_entry(app, x11):
     app.drain()
-    point_at(display, W2, 30, 30)
-    point_at(display, W1, 12, 6)
+    point_at(x11, W2, 30, 30)
+    point_at(x11, W1, 12, 6)
     assert app.expect("entry") == ["entry", "1", "1"]
     assert app.expect("passive") == ["passive", "1", "12", "6"]
-    xdotool(display, "click", "1")
+    x11.click(1)
     assert app.expect("mouse") == ["mouse", "1", "0", "0", "12", "6", "0"]
     assert app.expect("mouse") == ["mouse", "1", "0", "1", "12", "6", "0"]
-    xdotool(display, "click", "2")
+    x11.click(2)
     assert app.expect("mouse") == ["mouse", "1", "1", "0", "12", "6", "0"]
     assert app.expect("mouse") == ["mouse", "1", "1", "1", "12", "6", "0"]
-    xdotool(display, "keydown", "ctrl", "click", "1", "keyup", "ctrl")
+    x11.key_down("ctrl")
+    x11.click(1)
+    x11.key_up("ctrl")
     assert app.expect("mouse") == ["mouse", "1", "0", "0", "12", "6", "2"]
-    xdotool(display, "click", "4", "click", "5")          # wheel: glutMouseWheelFunc is set
+    x11.click(4)                         # wheel: glutMouseWheelFunc is set
+    x11.click(5)
     assert app.expect("wheel") == ["wheel", "1", "0", "1", "12", "6"]
     assert app.expect("wheel") == ["wheel", "1", "0", "-1", "12", "6"]
-    xdotool(display, "mousedown", "1")
-    xdotool(display, "mousemove", W1[0] + 20, W1[1] + 9)
-    xdotool(display, "mouseup", "1")
+    x11.button_down(1)
+    x11.move(W1[0] + 20, W1[1] + 9)
+    x11.button_up(1)
     assert app.expect("motion") == ["motion", "1", "20", "9"]
     assert app.expect("mouse 1 0 1") == ["mouse", "1", "0", "1", "20", "9", "0"]
-    point_at(display, W2, 5, 6)
+    point_at(x11, W2, 5, 6)
     assert app.expect("entry") == ["entry", "1", "0"]
-    xdotool(display, "click", "4")                       # no wheel callback: buttons 3, 4
+    x11.click(4)                         # no wheel callback: buttons 3, 4
     assert app.expect("mouse") == ["mouse", "2", "3", "0", "5", "6", "0"]
     assert app.expect("mouse") == ["mouse", "2", "3", "1", "5", "6", "0"]
 
 
-def test_subwindow_gets_its_own_events(app, display):
+def test_subwindow_gets_its_own_events(app, x11):
     app.drain()
-    point_at(display, SUB, 3, 4)
-    xdotool(display, "click", "1")
+    point_at(x11, SUB, 3, 4)
+    x11.click(1)
     assert app.expect("mouse") == ["mouse", "3", "0", "0", "3", "4", "0"]
-    xdotool(display, "key", "k")
+    x11.key("k")
     assert app.expect("key ") == ["key", "3", "b'k'", "3", "4", "0"]
 
 
-def test_popup_menu_with_submenu(app, display):
+def test_popup_menu_with_submenu(app, display, x11):
     app.drain()
-    point_at(display, W1, 10, 5)
-    xdotool(display, "click", "3")
+    point_at(x11, W1, 10, 5)
+    x11.click(3)
     time.sleep(0.3)
     # the menu is posted at the pointer: "Color" (a submenu), "Quit"
-    xdotool(display, "key", "Down")
+    x11.key("Down")
     time.sleep(0.1)
-    xdotool(display, "key", "Right")
+    x11.key("Right")
     time.sleep(0.2)
-    xdotool(display, "key", "Down", "Return")
+    x11.key("Down", "Return")
     assert app.expect("menu") == ["menu", "1", "1", "2"]     # window 1, submenu 1, green
     assert app.expect("display1")[3] == "2"
     wait_for_pixels(display, frame_pixels(2))
@@ -613,51 +707,51 @@ def test_timer_idle_and_real_time(app, display):
     assert "idle 50" in app_lines        # idle ran all along, and input was still served
 
 
-def test_title_position_size_and_fullscreen(app, display):
+def test_title_position_size_and_fullscreen(app, display, x11):
     app.drain()
-    point_at(display, W1, 10, 5)
-    xdotool(display, "key", "t")
+    point_at(x11, W1, 10, 5)
+    x11.key("t")
     app.expect("key 1 b't'")
     deadline = time.monotonic() + 5
-    while not xdotool(display, "search", "--name", "^tk renamed$").split():
+    while not x11.find_windows("tk renamed"):
         assert time.monotonic() < deadline, "glutSetWindowTitle did not reach the window"
         time.sleep(0.05)
-    window = find_window(display, "tk renamed")
-    xdotool(display, "key", "p")               # glutPositionWindow(200, 100), glutReshapeWindow(50, 40)
+    window = x11.find_window("tk renamed")
+    x11.key("p")                # glutPositionWindow(200, 100), glutReshapeWindow(50, 40)
     assert app.expect("reshape1") == ["reshape1", "50", "40"]
     assert app.expect("display1")[1:3] == ["50", "40"]
     wait_for_pixels(display, frame_pixels(2, (200, 100), (50, 40)))
-    assert geometry(display, window) == (200, 100, 50, 40)
-    xdotool(display, "windowsize", window, 100, 80)      # the user resizes the window
+    assert x11.geometry(window) == (200, 100, 50, 40)
+    x11.resize(window, 100, 80)  # the user resizes the window
     assert app.expect("reshape1") == ["reshape1", "100", "80"]
     assert app.expect("display1")[1:3] == ["100", "80"]
     wait_for_pixels(display, frame_pixels(2, (200, 100), (100, 80)))
-    xdotool(display, "mousemove", 210, 110)
+    x11.move(210, 110)
     time.sleep(0.1)
-    xdotool(display, "key", "f")
+    x11.key("f")
     assert app.expect("reshape1") == ["reshape1", "%d" % SCREEN[0], "%d" % SCREEN[1]]
     wait_for_pixels(display, frame_pixels(2, (0, 0), SCREEN))
-    xdotool(display, "key", "g")
+    x11.key("g")
     assert app.expect("reshape1") == ["reshape1", "100", "80"]
     wait_for_pixels(display, frame_pixels(2, (200, 100), (100, 80)))
 
 
-def test_close_continues_then_leave_returns(app, display):
+def test_close_continues_then_leave_returns(app, x11):
     """GLUT_ACTION_CONTINUE_EXECUTION: closing window 2 runs its close callback and the
     loop goes on; glutLeaveMainLoop then returns from glutMainLoop after the close
     callbacks of the remaining windows (subwindow first)."""
     app.drain()
-    close_window(display, find_window(display, "tk second"))
+    x11.close_window(x11.find_window("tk second"))
     assert app.expect("close") == ["close", "2"]
     deadline = time.monotonic() + 5
-    while xdotool(display, "search", "--name", "^tk second$").split():
+    while x11.find_windows("tk second"):
         assert time.monotonic() < deadline, "window 2 is still there"
         time.sleep(0.05)
-    first = find_window(display, "tk renamed")
-    x, y, w, h = geometry(display, first)
-    xdotool(display, "mousemove", x + 5, y + h - 5)
+    first = x11.find_window("tk renamed")
+    x, y, w, h = x11.geometry(first)
+    x11.move(x + 5, y + h - 5)
     time.sleep(0.1)
-    xdotool(display, "key", "q")
+    x11.key("q")
     assert app.expect("key") [2] == "b'q'"
     assert app.expect("close") == ["close", "3"]
     assert app.expect("close") == ["close", "1"]
@@ -666,7 +760,7 @@ def test_close_continues_then_leave_returns(app, display):
     assert app.finish() == 0
 
 
-def test_close_exits_by_default_or_returns_from_the_loop(display, tmp_path):
+def test_close_exits_by_default_or_returns_from_the_loop(display, tmp_path, x11):
     """GLUT_ACTION_EXIT (the default): closing a window runs every close callback and
     exits with status 0; GLUT_ACTION_GLUTMAINLOOP_RETURNS: glutMainLoop returns."""
     exits = Program(display, PROGRAM, ["-1", "ex"], tmp_path)
@@ -675,8 +769,8 @@ def test_close_exits_by_default_or_returns_from_the_loop(display, tmp_path):
         for program in (exits, returns):
             program.expect("display2", timeout=60)
         time.sleep(0.3)
-        close_window(display, find_window(display, "ex second"))
-        close_window(display, find_window(display, "re first"))
+        x11.close_window(x11.find_window("ex second"))
+        x11.close_window(x11.find_window("re first"))
         assert exits.finish() == 0
         assert returns.finish() == 0
         closed = [line for line in exits.lines if line.startswith("close")]
@@ -690,14 +784,14 @@ def test_close_exits_by_default_or_returns_from_the_loop(display, tmp_path):
         returns.kill()
 
 
-def test_own_loop_with_glutMainLoopEvent_and_a_failing_callback(display, tmp_path):
+def test_own_loop_with_glutMainLoopEvent_and_a_failing_callback(display, tmp_path, x11):
     program = Program(display, OWN_LOOP_PROGRAM, [], tmp_path)
     try:
         program.expect("display", timeout=60)
         wait_for_pixels(display, {(250, 170): (0, 255, 255)})
-        xdotool(display, "mousemove", 244, 166)
+        x11.move(244, 166)
         time.sleep(0.1)
-        xdotool(display, "key", "y", "x")
+        x11.key("y", "x")
         assert program.expect("key") == ["key", "b'y'", "4", "6"]
         assert program.expect("key") == ["key", "b'x'", "4", "6"]
         program.expect("loop done")
@@ -733,7 +827,7 @@ def test_example_turns_the_polygon_headless():
     assert tuple(green[32, 32]) == (0, 204, 0) and tuple(base[32, 32]) == (255, 0, 0)
 
 
-def test_example_in_a_window(display, tmp_path):
+def test_example_in_a_window(display, tmp_path, x11):
     # 64x64 (SOFTGL_SIZE) at (100, 100), as the headless test: the same compiled kernels
     program = Program(display, None, [], tmp_path, script=EXAMPLE, env={"SOFTGL_SIZE": "64x64"})
     try:
@@ -741,9 +835,9 @@ def test_example_in_a_window(display, tmp_path):
         shot = wait_for_pixels(display, {(132, 132): (255, 0, 0)}, timeout=240)
         before = _polygon_mask(shot[100:164, 100:164])
         assert 0.2 < before.mean() < 0.7, "the window is not at (100, 100)"
-        xdotool(display, "mousemove", 110, 110)
+        x11.move(110, 110)
         time.sleep(0.1)
-        xdotool(display, "key", *["r"] * 9)
+        x11.key(*["r"] * 9)
         deadline = time.monotonic() + 20
         while True:
             after = _polygon_mask(screenshot(display)[100:164, 100:164])
@@ -751,7 +845,7 @@ def test_example_in_a_window(display, tmp_path):
                 break
             assert time.monotonic() < deadline, "the polygon did not turn by 90 degrees"
             time.sleep(0.1)
-        xdotool(display, "key", "q")
+        x11.key("q")
         assert program.finish(timeout=20) == 0
     finally:
         program.kill()
