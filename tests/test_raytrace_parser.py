@@ -235,3 +235,38 @@ def test_nothing_is_evaluated_as_python():
     # Python syntax is not part of the language
     e = error_of('#declare X = __import__("os");')
     assert isinstance(e, SceneError)
+
+
+def test_checker_with_two_rgb_colours_without_color_keyword():
+    pig = parse_string("plane { y, 0 pigment { checker rgb 0.8 rgb <0.1, 0.2, 0.3> } }"
+                       ).objects[0].texture.pigment
+    assert pig.kind == "checker"
+    assert pig.colors[0][:3] == (0.8, 0.8, 0.8) and pig.colors[1][:3] == (0.1, 0.2, 0.3)
+    # a colour's components may still follow its rgb vector
+    pig = parse_string("plane { y, 0 pigment { color rgb 0.5 green 1 filter 0.2 } }"
+                       ).objects[0].texture.pigment
+    assert pig.color == (0.5, 1.0, 0.5, 0.2, 0.0)
+
+
+@pytest.mark.parametrize("items", [
+    "location <1, 2, -6> look_at <0, 1, 0> right x*4/3 up y angle 40",
+    "look_at <0, 1, 0> angle 40 up y right x*4/3 location <1, 2, -6>",
+    "perspective angle 40 look_at <0, 1, 0> location <1, 2, -6> right x*4/3",
+])
+def test_camera_items_apply_in_povray_order(items):
+    # POV-Ray 3.5+: right, direction, angle, up, sky, location, look_at - whatever the order
+    cam = parse_string("camera { %s }" % items).camera
+    d = np.array([-1.0, -1.0, 6.0]) / np.sqrt(38.0)
+    assert np.allclose(cam.direction / np.linalg.norm(cam.direction), d)
+    assert np.isclose(np.linalg.norm(cam.direction), 0.5 * (4 / 3) / np.tan(np.radians(20)))
+    assert np.isclose(np.linalg.norm(cam.right), 4 / 3) and np.isclose(np.linalg.norm(cam.up), 1)
+    assert abs(np.dot(cam.up, cam.direction)) < 1e-9 and abs(np.dot(cam.right, cam.direction)) < 1e-9
+
+
+def test_orthographic_without_up_right_shows_the_perspective_area():
+    # POV-Ray scales right and up by |look_at - location| / |direction|
+    cam = parse_string("camera { orthographic location <0, 0, -8> look_at 0 }").camera
+    assert np.isclose(np.linalg.norm(cam.up), 8.0) and np.isclose(np.linalg.norm(cam.right), 8 * 1.33)
+    cam = parse_string("camera { orthographic location <0, 0, -8> look_at 0 up 3*y right 4*x }"
+                   ).camera
+    assert np.isclose(np.linalg.norm(cam.up), 3.0) and np.isclose(np.linalg.norm(cam.right), 4.0)

@@ -13,7 +13,8 @@ SCENES = os.path.join(DATA, "scenes")
 REFS = os.path.join(DATA, "refs")
 W, H = 160, 120
 IMAGE_SCENES = ["a_refraction_ior150", "b_transp_reflect", "c_recursion_L03", "d_table_matte",
-                "d_table_softshadow", "e_spheres_N00100", "g_primitives", "h_features"]
+                "d_table_softshadow", "e_spheres_N00100", "g_primitives", "h_features",
+                "i_features", "j_orthographic"]
 
 
 def compare(a, b):
@@ -226,3 +227,47 @@ def test_matrix_and_transform_equal_translate_rotate():
                  f" #declare T = transform {{ matrix <{c}, {s}, 0, {-s}, {c}, 0, 0, 0, 1, 0.5, 0.2, 0> }}"
                  " box { -0.5, 0.5 transform T pigment { rgb 1 } }")
     np.testing.assert_array_equal(a.render(40, 30), b.render(40, 30))
+
+
+def test_shadowless_light_gives_no_highlights():
+    # POV-Ray's shadowless lights are fill lights: diffuse only, no phong/specular
+    text = ("camera { location <0, 0, -5> look_at 0 } background { rgb 0 }"
+            " light_source { <0, 0, -10> rgb 1 %s }"
+            " sphere { 0, 1 pigment { rgb 0.5 } finish { ambient 0 diffuse 0.5 %s } }")
+    for hl in ("phong 1 phong_size 20", "specular 1 roughness 0.05"):
+        plain = rt.loads(text % ("", "")).render(24, 18)
+        lit = rt.loads(text % ("", hl)).render(24, 18)
+        fill = rt.loads(text % ("shadowless", hl)).render(24, 18)
+        assert lit.max() > plain.max() + 20          # a normal light shows the highlight
+        np.testing.assert_array_equal(fill, plain)   # the fill light does not
+
+
+def test_wood_is_a_triangle_wave_of_the_distance_to_the_z_axis():
+    # orthographic view of a plane z = 0 with wood: value = triangle(sqrt(x^2 + y^2))
+    text = ("camera { orthographic location <2, 0, -5> look_at <2, 0, 0> right 4*x up 0.1*y }"
+            " plane { z, 0 pigment { wood %s color_map { [0 rgb 0] [1 rgb 1] } }"
+            " finish { ambient 1 diffuse 0 } }")
+    grey = lambda im: _lin(im[0, :, 0].astype(float))
+    xs = 4.0 * (np.arange(40) + 0.5) / 40                   # pixel centres, x in (0, 4)
+    frac = xs - np.floor(xs)
+    tri = np.where(frac < 0.5, 2 * frac, 2 * (1 - frac))
+    np.testing.assert_allclose(grey(rt.loads(text % "").render(40, 1)), tri, atol=0.01)
+    np.testing.assert_allclose(grey(rt.loads(text % "ramp_wave").render(40, 1)), frac, atol=0.01)
+
+
+def test_gradient_vector_is_normalised_like_povray():
+    text = ("camera { orthographic location <0.5, 0, -5> look_at <0.5, 0, 0> right x up 0.1*y }"
+            " plane { z, 0 pigment { gradient %s color_map { [0 rgb 0] [1 rgb 1] } }"
+            " finish { ambient 1 diffuse 0 } }")
+    np.testing.assert_array_equal(rt.loads(text % "3*x").render(16, 1),
+                                  rt.loads(text % "x").render(16, 1))
+
+
+def test_checker_cells_use_povray_tolerance_on_integer_planes():
+    # a floor exactly at y = -1 seen straight down: floor(y + 0.001) is -1 everywhere, so
+    # the cell x, z in (0, 1) has one colour (odd sum: the second), whatever the rounding
+    text = ("camera { orthographic location <0.5, 5, 0.5> sky z look_at <0.5, 0, 0.5>"
+            " right 0.9*x up 0.9*y } light_source { <0, 10, 0> rgb 1 }"
+            " plane { y, -1 pigment { checker rgb 1 rgb 0 } finish { ambient 1 diffuse 0 } }")
+    img = rt.loads(text).render(32, 32)
+    assert (img == 0).all()

@@ -2,7 +2,8 @@
 
     python tools/povray_compare.py                  # 640x480, all scenes
     python tools/povray_compare.py -W 320 -H 240 d_table_matte g_primitives
-    python tools/povray_compare.py --refs DIR       # use existing POV-Ray PNGs <scene>.png
+    python tools/povray_compare.py --refs ../shared/povray/refs   # stored POV-Ray PNGs
+                                                   # <scene>.png (POV-Ray renders the rest)
 
 Prints PSNR and the share of pixels within +-8 per channel (the issue's bar: PSNR >= 30 dB
 and >= 97 %).  POV-Ray renders come from the installed `povray` unless --refs is given.
@@ -46,11 +47,15 @@ def main(argv=None):
     print(f"{'scene':24s} {'PSNR dB':>8s} {'within8 %':>10s}  verdict")
     for name in names:
         scene_path = os.path.join(SCENES, name + ".pov")
-        if args.refs:
-            ref_path = os.path.join(args.refs, name + ".png")
-        else:
+        ref_path = os.path.join(args.refs, name + ".png") if args.refs else ""
+        if not os.path.exists(ref_path):
+            # no stored render of this scene (e.g. h_features): ask POV-Ray itself
             ref_path = os.path.join(tmp, name + ".png")
-            povray_render(scene_path, ref_path, args.width, args.height)
+            try:
+                povray_render(scene_path, ref_path, args.width, args.height)
+            except RuntimeError as e:
+                print(f"{name:24s} {'-':>8s} {'-':>10s}  no reference ({e})", flush=True)
+                continue
         ref = np.asarray(Image.open(ref_path).convert("RGB"))
         img = rt.load(scene_path).render(args.width, args.height)
         if args.save:

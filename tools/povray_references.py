@@ -21,7 +21,8 @@ SCENES = os.path.join(ROOT, "tests", "data", "povray", "scenes")
 REFS = os.path.join(ROOT, "tests", "data", "povray", "refs")
 # scenes the image tests compare at small size (fast to render and to trace)
 TEST_SCENES = ["a_refraction_ior150", "b_transp_reflect", "c_recursion_L03", "d_table_matte",
-               "d_table_softshadow", "e_spheres_N00100", "g_primitives", "h_features"]
+               "d_table_softshadow", "e_spheres_N00100", "g_primitives", "h_features",
+               "i_features", "j_orthographic"]
 
 
 def povray_command(scene_path, out_png, width, height, threads=1):

@@ -615,6 +615,8 @@ class Parser:
         while True:
             t = self.peek()
             if t[0] == IDENT and t[1] in ("rgb", "rgbf", "rgbt", "rgbft"):
+                if col is not None:
+                    break           # as POV-Ray: a second rgb... starts the next colour
                 self.next()
                 n = {"rgb": 3, "rgbf": 4, "rgbt": 4, "rgbft": 5}[t[1]]
                 v = self.parse_expression()
@@ -724,14 +726,20 @@ class Parser:
 
     # ---------------------------------------------------------------- camera, lights
     def parse_camera_block(self):
+        """camera { ... }.  As POV-Ray 3.5+ (any #version >= 3.5 or none), the items are
+        applied in a fixed order whatever their order in the block: right, direction,
+        angle, up, sky, location, look_at, (orthographic area), focal_point, transforms."""
         cam = M.Camera()
         self.expect_sym("{")
         tok = self.peek()
         if tok[0] == IDENT and tok[1] in self.symbols and self.symbols[tok[1]][0] == "camera":
             self.next()
             cam = _copy_value(self.symbols[tok[1]][1])
+        old_style = 0 < (self.scene.version or 3.7) < 3.5
         angle = None
         look_at = None
+        look_tok = None
+        had_up = had_right = False
         transforms = []
         while not self.accept_sym("}"):
             tok = self.expect_ident("camera item")
@@ -744,18 +752,27 @@ class Parser:
                 cam.direction = np.array(self.parse_vector())
             elif w == "up":
                 cam.up = np.array(self.parse_vector())
+                had_up = True
             elif w == "right":
                 cam.right = np.array(self.parse_vector())
+                had_right = True
             elif w == "sky":
                 cam.sky = np.array(self.parse_vector())
             elif w == "angle":
-                angle = self.parse_float()
-                if not 0 < angle < 180:
+                t = self.peek()
+                if cam.kind == "orthographic" and not (t[0] == NUM or t[0] == SYM and t[1] in "(-+"):
+                    angle = 0.0          # orthographic: the value is optional
+                else:
+                    angle = self.parse_float()
+                if not 0 <= angle < 180 or (angle == 0 and cam.kind != "orthographic"):
                     raise self.error("camera angle must be between 0 and 180 degrees", tok)
+                if old_style:
+                    self._camera_angle(cam, angle)
             elif w == "look_at":
                 look_at = np.array(self.parse_vector())
-                self._camera_look_at(cam, look_at, angle, tok)
-                angle = None if angle is None else angle
+                look_tok = tok
+                if old_style:
+                    self._camera_look_at(cam, look_at, None, tok)
             elif w == "aperture":
                 cam.aperture = self.parse_float()
             elif w == "blur_samples":
@@ -771,11 +788,19 @@ class Parser:
                 transforms.append(self._transform_item(w, tok))
             else:
                 raise self.error(_unsupported("camera", w), tok)
-        if angle is not None:
-            # POV-Ray: the direction vector's length follows from the angle and right
-            dlen = 0.5 * np.linalg.norm(cam.right) / math.tan(math.radians(angle) / 2)
-            if cam.kind == "perspective":
-                cam.direction = cam.direction / np.linalg.norm(cam.direction) * dlen
+        if not old_style:
+            if angle is not None:
+                self._camera_angle(cam, angle)
+            if look_at is not None:
+                self._camera_look_at(cam, look_at, None, look_tok)
+            if cam.kind == "orthographic" and ((not had_up and not had_right) or angle is not None):
+                # POV-Ray: right and up resized to show the area the perspective camera shows
+                k1 = np.linalg.norm((look_at if look_at is not None else np.array([0.0, 0.0, 1.0]))
+                                    - cam.location)
+                k2 = np.linalg.norm(cam.direction)
+                if k1 > 1e-10 and k2 > 1e-10:
+                    cam.right = cam.right * (k1 / k2)
+                    cam.up = cam.up * (k1 / k2)
         for m in transforms:
             cam.location = M.transform_point(m, cam.location)
             cam.direction = M.transform_direction(m, cam.direction)
@@ -783,6 +808,13 @@ class Parser:
             cam.right = M.transform_direction(m, cam.right)
             cam.focal_point = M.transform_point(m, cam.focal_point)
         return cam
+
+    @staticmethod
+    def _camera_angle(cam, angle):
+        # POV-Ray: the direction vector's length follows from the angle and right
+        if angle > 0 and cam.kind in ("perspective", "orthographic"):
+            dlen = 0.5 * np.linalg.norm(cam.right) / math.tan(math.radians(angle) / 2)
+            cam.direction = cam.direction / np.linalg.norm(cam.direction) * dlen
 
     def _camera_look_at(self, cam, look_at, angle, tok):
         if angle is not None:
@@ -998,9 +1030,12 @@ class Parser:
                 pig.colors = tuple(cols)
             elif w == "gradient":
                 pig.kind = "gradient"
-                pig.vector = tuple(self.parse_vector())
+                vec = self.parse_vector()
+                n = math.sqrt(sum(c * c for c in vec))
+                pig.vector = tuple(c / n for c in vec) if n > 0 else tuple(vec)  # POV normalises
             elif w == "wood":
                 pig.kind = "wood"
+                pig.wave = "triangle"     # POV-Ray's wood defaults to triangle_wave
             elif w == "image_map":
                 self._parse_image_map(pig, tok)
             elif w in ("color_map", "colour_map"):

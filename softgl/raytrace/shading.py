@@ -28,6 +28,7 @@ jit_inline = njit(cache=True, error_model="numpy", nogil=True, inline="always")
 EPSILON = 1e-10
 MIN_ISECT_DEPTH = 1e-4       # nearest accepted hit along any ray (self-intersection guard)
 SHADOW_TOLERANCE = 1e-3      # shadow rays ignore hits this close to either end
+SMALL_TOL = 1e-3           # POV-Ray's SMALL_TOLERANCE: checker cells are floor(x + 0.001)
 
 # pigment kinds
 PIG_SOLID, PIG_CHECKER, PIG_GRADIENT, PIG_WOOD, PIG_IMAGE = range(5)
@@ -245,7 +246,7 @@ def _pigment(ti, tf, cmaps, img, info, t, px, py, pz):
         return tf[t, 0], tf[t, 1], tf[t, 2], tf[t, 3], tf[t, 4]
     x, y, z = _xf(tf, t, TF_PIG_XF, px, py, pz)
     if kind == PIG_CHECKER:
-        v = int(math.floor(x + 1e-9) + math.floor(y + 1e-9) + math.floor(z + 1e-9))
+        v = int(math.floor(x + SMALL_TOL) + math.floor(y + SMALL_TOL) + math.floor(z + SMALL_TOL))
         if v & 1:
             return tf[t, 5], tf[t, 6], tf[t, 7], tf[t, 8], tf[t, 9]
         return tf[t, 0], tf[t, 1], tf[t, 2], tf[t, 3], tf[t, 4]
@@ -855,7 +856,8 @@ def trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, t
                 cos_in = lnx * ldx + lny * ldy + lnz * ldz
                 if cos_in < EPSILON:
                     continue
-                if L[li, L_SHADOWLESS] == 0.0:
+                lit = L[li, L_SHADOWLESS] == 0.0
+                if lit:
                     if L[li, L_AREA] != 0.0:
                         lcr, lcg, lcb = _area_shadow(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, ti, tf, cmaps, img, iinfo, ints, L,
                                                      li, lev, (px, py, pz), (lcr, lcg, lcb),
@@ -873,7 +875,8 @@ def trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, t
                     lr += inten * cr * lcr
                     lg += inten * cg * lcg
                     lb += inten * cb * lcb
-                if phong > 0.0:
+                # shadowless lights are POV-Ray's fill lights: no highlights
+                if phong > 0.0 and lit:
                     k = -2.0 * (dx * lnx + dy * lny + dz * lnz)
                     rx = dx + k * lnx
                     ry = dy + k * lny
@@ -890,7 +893,7 @@ def trace(pi, pf, refs, ci, ck, ct, unb, nb, ni, order, ginfo, gstart, gitems, t
                             lr += inten * lcr
                             lg += inten * lcg
                             lb += inten * lcb
-                if spec > 0.0:
+                if spec > 0.0 and lit:
                     hx = 0.5 * (ldx - dx)
                     hy = 0.5 * (ldy - dy)
                     hz = 0.5 * (ldz - dz)
