@@ -73,7 +73,9 @@ def test_disc_area_against_supersampling_and_total():
 
 
 def line_coverage_oracle(p0, p1, width, shape):
-    """Supersampled coverage of the line rectangle for every pixel of an image."""
+    """Supersampled coverage of the line rectangle for every pixel of an image, the pixel
+    square taken in the line's frame (turned to its direction, centred on the pixel
+    centre): the box filter of §3.3.1 across and along the line, as Mesa samples."""
     h, w = shape
     p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
     d = p1 - p0
@@ -85,34 +87,40 @@ def line_coverage_oracle(p0, p1, width, shape):
     hi = np.ceil(np.maximum(p0, p1) + width).astype(int)
     for y in range(max(lo[1], 0), min(hi[1], h)):
         for x in range(max(lo[0], 0), min(hi[0], w)):
-            px, py = x + SX - p0[0], y + SY - p0[1]
-            a = px * u[0] + py * u[1]
-            b = px * v[0] + py * v[1]
+            px, py = x + 0.5 - p0[0], y + 0.5 - p0[1]
+            a = px * u[0] + py * u[1] + (SX - 0.5)
+            b = px * v[0] + py * v[1] + (SY - 0.5)
             cov[y, x] = ((a >= 0) & (a <= length) & (np.abs(b) <= width / 2)).mean()
     return cov
 
 
-def test_rectangle_coverage_against_supersampling():
+def test_line_coverage_against_supersampling():
     rng = np.random.default_rng(4)
-    planes = np.zeros((4, 3))
     for _ in range(40):
         p0 = rng.uniform(2, 10, 2)
         p1 = p0 + rng.uniform(-6, 6, 2)
-        width = rng.uniform(0.5, 4.0)
+        width = rng.uniform(1.0, 4.0)
         d = p1 - p0
         length = float(np.hypot(*d))
         ux, uy = d / length
         vx, vy = -uy, ux
-        ulo, uhi = min(0, ux) + min(0, uy), max(0, ux) + max(0, uy)
-        vlo, vhi = min(0, vx) + min(0, vy), max(0, vx) + max(0, vy)
         want = line_coverage_oracle(p0, p1, width, (16, 16))
         for y in range(16):
             for x in range(16):
-                U = ux * (x - p0[0]) + uy * (y - p0[1])
-                V = vx * (x - p0[0]) + vy * (y - p0[1])
-                got = AA.rectangle_coverage(U, V, ulo, uhi, vlo, vhi, ux, uy, length,
-                                            width / 2, planes)
+                U = ux * (x + 0.5 - p0[0]) + uy * (y + 0.5 - p0[1])
+                V = vx * (x + 0.5 - p0[0]) + vy * (y + 0.5 - p0[1])
+                got = AA.line_coverage(U, V, length, width / 2)
                 assert abs(got - want[y, x]) < 4.0 / S, (p0, p1, width, x, y)
+
+
+def test_line_coverage_is_mesas_ramp():
+    """Mesa (llvmpipe) smooth lines, measured: coverage falls linearly over one pixel
+    across, from w/2 - 1/2 to w/2 + 1/2, and likewise around each endpoint."""
+    assert AA.line_coverage(5.0, 0.0, 10.0, 0.5) == 1.0
+    assert AA.line_coverage(5.0, 0.75, 10.0, 0.5) == pytest.approx(0.25)
+    assert AA.line_coverage(5.0, -1.0, 10.0, 0.5) == 0.0
+    assert AA.line_coverage(0.0, 0.0, 10.0, 1.5) == pytest.approx(0.5)
+    assert AA.line_coverage(10.2, 1.5, 10.0, 1.5) == pytest.approx(0.3 * 0.5)
 
 
 # ------------------------------------------------------------------ rendered

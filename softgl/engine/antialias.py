@@ -1,15 +1,19 @@
 """Antialiasing by coverage (§3.3, unweighted area sampling): smooth points, lines, polygons.
 
 With GL_POINT_SMOOTH, GL_LINE_SMOOTH or GL_POLYGON_SMOOTH enabled, a primitive produces a
-fragment for every pixel its region touches, with a coverage value: the exact area of the
-region inside the pixel's unit square (§3.3.1 "ungewichtete Flächenabtastung").  The
+fragment for every pixel its region touches, with a coverage value: the area of the
+region inside the pixel's unit square (§3.3.1 "ungewichtete Flächenabtastung"; for lines
+the square is turned to the line's direction, see below).  The
 fragment stage multiplies alpha by the coverage (fragment.shade_span, use_cov), so with
 blending (e.g. glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)) edges fade into the
 background.  The regions are those of the GL spec:
 
   point    the disc of diameter = point size around the point (§3.3.2)
   line     the rectangle of width w centred on the segment, from endpoint to endpoint
-           (§3.4.4); wide lines keep their real width (no rounding to whole pixels)
+           (§3.4.4); wide lines keep their real width (no rounding to whole pixels).
+           The pixel square is taken in the line's frame, so the coverage is the product
+           of two box-filter overlaps, clamp(w/2 + 1/2 - |v|) across and
+           clamp(min(u, length - u) + 1/2) along: what Mesa's smooth lines compute
   polygon  each triangle of the polygon (§3.5.3)
 
 Areas are computed in closed form: a half-plane's area in a square by the piecewise
@@ -23,8 +27,7 @@ sampling.  With GL_DONT_CARE (the default) and GL_FASTEST softgl draws what Mesa
 drivers (the reference) draw at every hint: smooth points round but without coverage (the
 pixels whose centre lies in the disc of radius max(size / 2, 1), measured on llvmpipe) and
 smooth polygons aliased (they ignore GL_POLYGON_SMOOTH), so that default images compare
-with Mesa's.  Smooth lines get area coverage at every hint; Mesa's agree with it within a
-few levels of 255.
+with Mesa's.  Smooth lines get their coverage at every hint, as on Mesa.
 
 Attributes are interpolated as on aliased primitives: along the segment for lines (the
 projection of the pixel centre on it, perspective-correct through 1/w), over the plane for
@@ -177,28 +180,16 @@ def disc_area(x0, x1, y0, y1, R):
 
 
 @njit(inline="always", **_JIT)
-def rectangle_coverage(U, V, ulo, uhi, vlo, vhi, ux, uy, length, half, planes):
-    """Coverage of a pixel by the line rectangle 0 <= u <= length, |v| <= half, where
-    U, V are u and v of the pixel's lower-left corner and [ulo, uhi], [vlo, vhi] the
-    ranges of u and v over a unit square relative to its corner."""
-    u0, u1 = U + ulo, U + uhi
-    v0, v1 = V + vlo, V + vhi
-    if u1 <= 0.0 or u0 >= length or v1 <= -half or v0 >= half:
-        return 0.0
-    uin = u0 >= 0.0 and u1 <= length
-    vin = v0 >= -half and v1 <= half
-    vx, vy = -uy, ux
-    if uin and vin:
-        return 1.0
-    if uin:     # only the long sides cross the pixel: a strip, exactly
-        return halfplane_area(vx, vy, half - V) - halfplane_area(vx, vy, -half - V)
-    if vin:     # only the end sides
-        return halfplane_area(ux, uy, length - U) - halfplane_area(ux, uy, -U)
-    planes[0, 0], planes[0, 1], planes[0, 2] = ux, uy, length - U
-    planes[1, 0], planes[1, 1], planes[1, 2] = -ux, -uy, U
-    planes[2, 0], planes[2, 1], planes[2, 2] = vx, vy, half - V
-    planes[3, 0], planes[3, 1], planes[3, 2] = -vx, -vy, half + V
-    return clipped_square_area(planes, 4)
+def line_coverage(pu, pv, length, half):
+    """Coverage of a pixel by the line rectangle 0 <= u <= length, |v| <= half, for the
+    pixel centre at (pu, pv) in the line's frame: the area of the pixel's unit square
+    turned to the line's direction that lies in the rectangle, the product of the overlaps
+    across (|v|, widened by half a pixel) and along the line.  This is the coverage Mesa's
+    smooth lines have (measured on llvmpipe: equal to the last bit), and for lines of
+    width >= 1 exactly the box filter of §3.3.1 in the line's frame."""
+    across = min(1.0, max(0.0, half + 0.5 - abs(pv)))
+    along = min(1.0, max(0.0, min(pu, length - pu) + 0.5))
+    return across * along
 
 
 @njit(inline="always", **_JIT)
@@ -290,11 +281,11 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
     mask = np.empty(W, np.uint8)
     cov = np.empty(W, np.float32)
     planes = np.zeros((K + 1, 3), np.float64)
-    clip = np.empty((4, 3), np.float64)
     const_rgba = np.zeros(4, np.float32)
     cx = np.empty(4)
     cy = np.empty(4)
     half = 0.5 * width
+    reach = half + 0.5                  # pixels with centres this far across get coverage
     watching = INS.watching_rows(fsi, row0, row1)
     for j in range(offsets[band], offsets[band + 1]):
         s = ids[j]
@@ -309,20 +300,18 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
             continue
         ux, uy = dx / length, dy / length
         vx, vy = -uy, ux
-        cx[0], cy[0] = ax + vx * half, ay + vy * half
-        cx[1], cy[1] = bx + vx * half, by + vy * half
-        cx[2], cy[2] = bx - vx * half, by - vy * half
-        cx[3], cy[3] = ax - vx * half, ay - vy * half
+        # the rectangle widened and lengthened by half a pixel: where coverage is > 0
+        ex, ey = 0.5 * ux, 0.5 * uy
+        cx[0], cy[0] = ax - ex + vx * reach, ay - ey + vy * reach
+        cx[1], cy[1] = bx + ex + vx * reach, by + ey + vy * reach
+        cx[2], cy[2] = bx + ex - vx * reach, by + ey - vy * reach
+        cx[3], cy[3] = ax - ex - vx * reach, ay - ey - vy * reach
         ymin = min(cy[0], cy[1], cy[2], cy[3])
         ymax = max(cy[0], cy[1], cy[2], cy[3])
         ra = max(row0, np.int64(math.floor(ymin)))
         rb = min(row1 - 1, np.int64(math.ceil(ymax)) - 1)
         if rb < ra:
             continue
-        ulo = min(0.0, ux) + min(0.0, uy)
-        uhi = max(0.0, ux) + max(0.0, uy)
-        vlo = min(0.0, vx) + min(0.0, vy)
-        vhi = max(0.0, vx) + max(0.0, vy)
         za, zb = win[a, 2], win[b, 2]
         qa, qb = win[a, 3], win[b, 3]
         const = True
@@ -353,24 +342,23 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
             if xr < xl:
                 continue
             n = xr - xl + 1
-            V0 = vx * (xl - ax) + vy * (y - ay)
-            U0 = ux * (xl - ax) + uy * (y - ay)
+            # u along and v across the line at the centre of the span's first pixel
+            U0 = ux * (xl + 0.5 - ax) + uy * (y + 0.5 - ay)
+            V0 = vx * (xl + 0.5 - ax) + vy * (y + 0.5 - ay)
             live = 0
             for i in range(n):
                 U = U0 + ux * i
-                V = V0 + vx * i
-                c = rectangle_coverage(U, V, ulo, uhi, vlo, vhi, ux, uy, length, half, clip)
+                c = line_coverage(U, V0 + vx * i, length, half)
                 cov[i] = c
                 mask[i] = 1 if c > 0.0 else 0
                 live += mask[i]
-                t = (U + 0.5 * (ux + uy)) / length
-                t = min(1.0, max(0.0, t))
+                t = min(1.0, max(0.0, U / length))
                 tvals[i] = t
                 zf = min(1.0, max(0.0, za + t * (zb - za)))
                 zspan[i] = np.uint32(zf * DEPTH_MAX + 0.5)
             if live == 0:
                 continue
-            t0 = (U0 + 0.5 * (ux + uy)) / length
+            t0 = U0 / length
             for k in range(K):
                 pa = var[a, k] * qa
                 planes[k, 0] = pa + t0 * (var[b, k] * qb - pa)
