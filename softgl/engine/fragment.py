@@ -198,6 +198,38 @@ def shade_constant_span(y, x0, n, zs, zx, packed, colors32, depth, draw_bufs, fs
                     colors32[draw_bufs[k], y, x0 + i] = packed
 
 
+@njit(inline="always", **_JIT)
+def shade_smooth_span(y, x0, n, zs, zx, qs, qx, affine, inv_q0, cs, cx, colors32, depth,
+                      draw_bufs, fsi):
+    """shade_span for a smooth-shaded span under the conditions of constant_path: colour
+    channel c at pixel i is (cs[c] + cx[c] i) / (qs + qx i) (a/w over 1/w, §3.5.1 eq. 3.9),
+    rounded through float32 as the general path stores it; depth test and write fused."""
+    write_color = fsi[F.ANY_COLOR_WRITE] != 0
+    nbuf = draw_bufs.shape[0]
+    test = fsi[F.DEPTH_TEST] != 0
+    func = fsi[F.DEPTH_FUNC]
+    dwrite = fsi[F.DEPTH_WRITE] != 0
+    force_alpha = fsi[F.ALPHA_BITS] == 0
+    drow = depth[y]
+    for i in range(n):
+        if test:
+            zf = min(1.0, max(0.0, zs + zx * i))
+            z = np.uint32(zf * DEPTH_MAX + 0.5)
+            if not T.compare(func, z, drow[x0 + i]):
+                continue
+            if dwrite:
+                drow[x0 + i] = z
+        if write_color:
+            w = inv_q0 if affine else 1.0 / (qs + qx * i)
+            r = B.to_unorm8(np.float32((cs[0] + cx[0] * i) * w))
+            g = B.to_unorm8(np.float32((cs[1] + cx[1] * i) * w))
+            b = B.to_unorm8(np.float32((cs[2] + cx[2] * i) * w))
+            a = 255 if force_alpha else B.to_unorm8(np.float32((cs[3] + cx[3] * i) * w))
+            packed = B.pack_rgba8(r, g, b, a)
+            for k in range(nbuf):
+                colors32[draw_bufs[k], y, x0 + i] = packed
+
+
 def empty_texture_arguments():
     """Texture arguments for draws with texturing off (the kernels' types stay fixed)."""
     return (np.zeros(1, np.uint8), np.zeros((1, TEX.DESC_SIZE), np.int64),

@@ -132,6 +132,8 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     pgrad = np.zeros((K + 1, 2), np.float64)
     pbase = np.zeros(K + 1, np.float64)
     const_rgba = np.zeros(4, np.float32)
+    cs = np.zeros(4, np.float64)            # smooth fast path: colour planes at a span start
+    cx = np.zeros(4, np.float64)
     X = np.empty(4, np.int64)
     Y = np.empty(4, np.int64)
     vi = np.empty(4, np.int64)
@@ -259,6 +261,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             pbase[k] = p0
             pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
         fast = const and K == 4 and FR.constant_path(fsi, is_polygon)
+        smooth_fast = not const and K == 4 and FR.constant_path(fsi, is_polygon)
         packed = FR.pack_constant(const_rgba, fsi)
         for y in range(ra, rb + 1):
             xl = xlo
@@ -292,11 +295,18 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             if fast:
                 FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth, draw_bufs, fsi)
                 continue
+            qs = q0 + qx * ex + qy * ey
+            if smooth_fast:
+                for k in range(4):
+                    cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                    cx[k] = pgrad[k, 0]
+                FR.shade_smooth_span(y, xl, n, zs, zx, qs, qx, affine, inv_q0, cs, cx,
+                                     colors32, depth, draw_bufs, fsi)
+                continue
             for i in range(n):
                 zf = min(1.0, max(0.0, zs + zx * i))
                 zspan[i] = np.uint32(zf * DEPTH_MAX + 0.5)
                 mask[i] = 1
-            qs = q0 + qx * ex + qy * ey
             if need_planes:
                 # the span's planes: value at its first pixel, d/dx, d/dy (texture LOD)
                 for k in range(K):
