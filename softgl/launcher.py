@@ -168,6 +168,9 @@ def main(argv):
     ap.add_argument("--watch-pixel", metavar="X,Y",
                     help="print every fragment that reached window pixel X,Y (0,0 bottom "
                          "left) in the last frame: primitive, tests, colours")
+    ap.add_argument("--phong", choices=("blinn", "phong"),
+                    help="light every fragment (softgl's Phong shading) with Blinn's or "
+                         "Phong's specular term (sets SOFTGL_PHONG_SHADING)")
     for kind in ("key", "special", "mouse", "motion", "menu"):
         ap.add_argument("--" + kind, action="append", default=[], metavar="SPEC[@FRAME]",
                         help="deliver a GLUT %s event before frame FRAME (default 0)" % kind)
@@ -203,6 +206,8 @@ def main(argv):
             return 2
         watch = (wx, wy)
     dump = os.path.abspath(a.dump_buffers) if a.dump_buffers else None
+    if a.phong:
+        os.environ["SOFTGL_PHONG_SHADING"] = a.phong
     run_program(a.program, frames=a.frames, size=size, argv=args, output=output,
                 events=events, collect=False, fps=a.fps, virtual_time=not a.real_time,
                 stereo=a.stereo, dump_buffers=dump, watch_pixel=watch)

@@ -83,3 +83,16 @@ def test_run_program_in_process_returns_frames(tmp_path):
     frames = run_program(str(prog), frames=2, events=[events.parse("key", "r@1")])
     assert len(frames) == 2
     assert frames[0][0, 0, 0] == 0 and frames[1][0, 0, 0] == 255
+
+
+def test_phong_shading_from_the_environment(monkeypatch):
+    import softgl
+    from softgl import GL
+    from softgl.engine import phong
+    for value, on, reflection in (("phong", True, "phong"), ("blinn", True, "blinn"),
+                                  ("0", False, None), ("", False, None)):
+        monkeypatch.setenv("SOFTGL_PHONG_SHADING", value)
+        ctx = softgl.offscreen(8, 8)
+        assert bool(GL.glIsEnabled(GL.SOFTGL_PHONG_SHADING)) == on
+        if on:
+            assert ctx.state.phong_reflection == phong.REFLECTIONS[reflection]

@@ -3,6 +3,8 @@
 One context is current at a time (`current`), as with glutSetWindow / eglMakeCurrent.
 The facades look it up through `get()`, which raises NoContext when there is none.
 """
+import os
+
 import softgl
 from softgl.error import GLError, NoContext
 from softgl.GL import constants as C
@@ -77,6 +79,11 @@ class Context:
         w, h = self.framebuffer.width, self.framebuffer.height
         self.state.viewport = [0, 0, w, h]
         self.state.scissor_box = [0, 0, w, h]
+        # softgl extension for unchanged programs: SOFTGL_PHONG_SHADING=blinn|phong
+        phong = os.environ.get("SOFTGL_PHONG_SHADING", "").strip().lower()
+        if phong not in ("", "0", "off", "no", "false"):
+            from softgl.engine import phong as _phong
+            _phong.set_phong_shading(True, "phong" if phong == "phong" else "blinn", ctx=self)
 
     # ------------------------------------------------------------------ errors
     def record_error(self, code):
