@@ -263,11 +263,11 @@ def test_gradient_vector_is_normalised_like_povray():
                                   rt.loads(text % "x").render(16, 1))
 
 
-def test_checker_cells_use_povray_tolerance_on_integer_planes():
-    # a floor exactly at y = -1 seen straight down: floor(y + 0.001) is -1 everywhere, so
-    # the cell x, z in (0, 1) has one colour (odd sum: the second), whatever the rounding
-    text = ("camera { orthographic location <0.5, 5, 0.5> sky z look_at <0.5, 0, 0.5>"
-            " right 0.9*x up 0.9*y } light_source { <0, 10, 0> rgb 1 }"
-            " plane { y, -1 pigment { checker rgb 1 rgb 0 } finish { ambient 1 diffuse 0 } }")
-    img = rt.loads(text).render(32, 32)
-    assert (img == 0).all()
+def test_checker_cell_edges_lie_on_integers_like_povray():
+    # POV-Ray 3.7 puts the edge at x = 1 to within 1e-5 (measured: no 0.001 offset); view
+    # 0.004 wide around x = 1 on 400 pixels, the colour changes between pixels 199 and 200
+    text = ("camera { orthographic location <1, 5, 0.5> sky z look_at <1, 0, 0.5>"
+            " right 0.004*x up 0.004*y }"
+            " plane { y, 0 pigment { checker rgb 1 rgb 0 } finish { ambient 1 diffuse 0 } }")
+    row = rt.loads(text).render(400, 2)[0, :, 0]
+    assert (row[:200] == 255).all() and (row[200:] == 0).all()

@@ -28,7 +28,6 @@ jit_inline = njit(cache=True, error_model="numpy", nogil=True, inline="always")
 EPSILON = 1e-10
 MIN_ISECT_DEPTH = 1e-4       # nearest accepted hit along any ray (self-intersection guard)
 SHADOW_TOLERANCE = 1e-3      # shadow rays ignore hits this close to either end
-SMALL_TOL = 1e-3           # POV-Ray's SMALL_TOLERANCE: checker cells are floor(x + 0.001)
 
 # pigment kinds
 PIG_SOLID, PIG_CHECKER, PIG_GRADIENT, PIG_WOOD, PIG_IMAGE = range(5)
@@ -246,7 +245,7 @@ def _pigment(ti, tf, cmaps, img, info, t, px, py, pz):
         return tf[t, 0], tf[t, 1], tf[t, 2], tf[t, 3], tf[t, 4]
     x, y, z = _xf(tf, t, TF_PIG_XF, px, py, pz)
     if kind == PIG_CHECKER:
-        v = int(math.floor(x + SMALL_TOL) + math.floor(y + SMALL_TOL) + math.floor(z + SMALL_TOL))
+        v = int(math.floor(x + 1e-9) + math.floor(y + 1e-9) + math.floor(z + 1e-9))
         if v & 1:
             return tf[t, 5], tf[t, 6], tf[t, 7], tf[t, 8], tf[t, 9]
         return tf[t, 0], tf[t, 1], tf[t, 2], tf[t, 3], tf[t, 4]
