@@ -21,8 +21,11 @@ and glClearAccum(0.3, ...) followed by RETURN gives 0.584, not 0.3.  softgl does
 (LINEAR_LIGHT) so that programs look as on Mesa; a LOAD followed by a RETURN still gives the
 colour back unchanged.
 """
+import functools
+import math
+
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from softgl.GL import constants as C
 
@@ -30,6 +33,10 @@ SNORM_MAX = 32767                  # the stored value of +1.0
 ACCUM_BITS = 16
 LINEAR_LIGHT = True                # decode/encode sRGB at the colour buffer, as Mesa 22
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
+_PAR = dict(cache=True, error_model="numpy", parallel=True)
+# below this |value * 32767| the integer tables are exact (larger values saturate anyway
+# but are left to the float kernel, as are NaN and infinities)
+_TABLE_LIMIT = 2.0 ** 40
 
 
 def _srgb_decode_table():
@@ -72,7 +79,8 @@ def _saturate(v):
 
 @njit(**_JIT)
 def _accumulate(acc, color, x0, y0, x1, y1, scale, load, decode):
-    """a = (load ? 0 : a) + scale * decode[c][colour byte], scale = value * 32767."""
+    """a = (load ? 0 : a) + scale * decode[c][colour byte], scale = value * 32767.
+    The general case (any scale, NaN and infinities included)."""
     for y in range(y0, y1):
         for x in range(x0, x1):
             for c in range(4):
@@ -80,6 +88,25 @@ def _accumulate(acc, color, x0, y0, x1, y1, scale, load, decode):
                 if not load:
                     v += acc[y, x, c]
                 acc[y, x, c] = _saturate(v)
+
+
+@njit(**_PAR)
+def _accumulate_table(acc, color, x0, y0, x1, y1, table, load):
+    """The same with the addend per channel and colour byte precomputed as a whole number
+    of buffer units, table[c, byte] = round(scale * decode[c, byte]): since a is a whole
+    number, round(a + t) = a + round(t), so only integer additions and clamps remain."""
+    for y in prange(y0, y1):
+        for x in range(x0, x1):
+            for c in range(4):
+                v = table[c, color[y, x, c]]
+                if not load:
+                    v += acc[y, x, c]
+                acc[y, x, c] = min(max(v, -SNORM_MAX), SNORM_MAX)
+
+
+def _addend_table(scale, decode):
+    """round(scale * decode) as int64 (4, 256), rounding half up as _saturate does."""
+    return np.floor(scale * decode + 0.5).astype(np.int64)
 
 
 @njit(**_JIT)
@@ -116,6 +143,41 @@ def _return(acc, colors, bufs, x0, y0, x1, y1, value, writemask, has_alpha, enco
                     colors[bufs[k], y, x, c] = v
 
 
+@njit(**_PAR)
+def _return_table(acc, out, x0, y0, x1, y1, table, writemask):
+    """RETURN into one colour buffer out (H, W, 4) by lookup: table[c, a + 32768] is the
+    byte _return computes for the stored value a in channel c (see _return_bytes)."""
+    all_channels = writemask[0] and writemask[1] and writemask[2] and writemask[3]
+    for y in prange(y0, y1):
+        if all_channels:
+            for x in range(x0, x1):
+                out[y, x, 0] = table[0, np.int64(acc[y, x, 0]) + 32768]
+                out[y, x, 1] = table[1, np.int64(acc[y, x, 1]) + 32768]
+                out[y, x, 2] = table[2, np.int64(acc[y, x, 2]) + 32768]
+                out[y, x, 3] = table[3, np.int64(acc[y, x, 3]) + 32768]
+        else:
+            for x in range(x0, x1):
+                for c in range(4):
+                    if writemask[c]:
+                        out[y, x, c] = table[c, np.int64(acc[y, x, c]) + 32768]
+
+
+@functools.lru_cache(maxsize=8)
+def _return_bytes(value, has_alpha, linear_light):
+    """For every stored value a in [-32768, 32767] the byte RETURN writes, per channel: the
+    arithmetic of _return, vectorised ((4, 65536) uint8; cached, never written to)."""
+    encode = ENCODE if linear_light else _NO_ENCODE
+    stored = np.arange(-32768, 32768, dtype=np.float64)
+    f = stored * value                                    # in buffer units, 32767 = 1.0
+    f = np.where(f > 0.0, np.minimum(f, float(SNORM_MAX)), 0.0)   # NaN -> 0 as in _return
+    linear = np.floor(f * (255.0 / SNORM_MAX) + 0.5).astype(np.uint8)
+    table = np.empty((4, 65536), np.uint8)
+    rgb = encode[np.floor(f + 0.5).astype(np.int64)] if encode.shape[0] > 1 else linear
+    table[0] = table[1] = table[2] = rgb
+    table[3] = linear if has_alpha else 255
+    return table
+
+
 def clear(fb, rect, value):
     """glClear(GL_ACCUM_BUFFER_BIT) inside rect = (x0, y0, x1, y1) to the RGBA value."""
     x0, y0, x1, y1 = rect
@@ -136,8 +198,14 @@ def accum(ctx, op, value):
         bufs = fb.buffers_of(st.read_buffer) or []
         if not bufs:
             return
-        _accumulate(fb.accum, fb.colors[bufs[0]], x0, y0, x1, y1, value * SNORM_MAX,
-                    op == C.GL_LOAD, DECODE if LINEAR_LIGHT else LINEAR)
+        scale = value * SNORM_MAX
+        decode = DECODE if LINEAR_LIGHT else LINEAR
+        if math.isfinite(scale) and abs(scale) < _TABLE_LIMIT:
+            _accumulate_table(fb.accum, fb.colors[bufs[0]], x0, y0, x1, y1,
+                              _addend_table(scale, decode), op == C.GL_LOAD)
+        else:
+            _accumulate(fb.accum, fb.colors[bufs[0]], x0, y0, x1, y1, scale,
+                        op == C.GL_LOAD, decode)
     elif op == C.GL_MULT:
         _scale_bias(fb.accum, x0, y0, x1, y1, value, 0.0)
     elif op == C.GL_ADD:
@@ -146,9 +214,15 @@ def accum(ctx, op, value):
         bufs = fb.buffers_of(st.draw_buffer) or []
         if not bufs:
             return
-        _return(fb.accum, fb.colors, np.array(bufs, np.int64), x0, y0, x1, y1, value,
-                np.array(st.color_writemask, np.bool_), fb.has_alpha,
-                ENCODE if LINEAR_LIGHT else _NO_ENCODE)
+        encode = ENCODE if LINEAR_LIGHT else _NO_ENCODE
+        writemask = np.array(st.color_writemask, np.bool_)
+        if math.isfinite(value) and abs(value) < _TABLE_LIMIT:
+            table = _return_bytes(value, bool(fb.has_alpha), bool(LINEAR_LIGHT))
+            for b in bufs:
+                _return_table(fb.accum, fb.colors[b], x0, y0, x1, y1, table, writemask)
+        else:
+            _return(fb.accum, fb.colors, np.array(bufs, np.int64), x0, y0, x1, y1, value,
+                    writemask, fb.has_alpha, encode)
 
 
 def values(fb):
