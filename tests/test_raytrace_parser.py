@@ -270,3 +270,9 @@ def test_orthographic_without_up_right_shows_the_perspective_area():
     cam = parse_string("camera { orthographic location <0, 0, -8> look_at 0 up 3*y right 4*x }"
                    ).camera
     assert np.isclose(np.linalg.norm(cam.up), 3.0) and np.isclose(np.linalg.norm(cam.right), 4.0)
+
+
+def test_unsupported_expression_keywords_are_named_with_location():
+    e = error_of("#declare F =\n  function(x) { x * 2 }")
+    assert str(e).startswith("<string>:2:3:") and "'function' is not supported" in str(e)
+    assert "undeclared identifier 'Foo'" in str(error_of("#declare A = Foo + 1;"))

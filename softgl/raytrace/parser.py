@@ -556,6 +556,8 @@ class Parser:
             if value in ("rgb", "rgbf", "rgbt", "rgbft", "color", "colour"):
                 self.frames[-1].pos -= 1
                 return self.parse_color()
+            if value in _UNSUPPORTED_EXPR:
+                raise self.error(_unsupported("expressions", value), tok)
             raise self.error(f"undeclared identifier '{value}'", tok)
         if kind == EOF:
             raise self.error("unexpected end of file in expression", tok)
@@ -1731,6 +1733,15 @@ def _copy_value(v):
     if isinstance(v, np.ndarray):
         return v.copy()
     return copy.deepcopy(v)
+
+
+# POV-Ray expression keywords outside the subset: named, not "undeclared identifier"
+_UNSUPPORTED_EXPR = {
+    "function", "spline", "array", "dictionary", "strlen", "str", "concat", "chr", "substr",
+    "strupr", "strlwr", "val", "asc", "file_exists", "defined", "dimension_size", "dimensions",
+    "inside", "trace", "min_extent", "max_extent", "vaxis_rotate", "vturbulence", "eval_pigment",
+    "bitwise_and", "bitwise_or", "bitwise_xor", "now", "frame_number", "image_width",
+    "image_height", "initial_clock", "final_clock"}
 
 
 def _unsupported(context, word):
