@@ -19,9 +19,12 @@ convention, also used by :func:`softgl.algorithms.fill_polygon`).
 
 The same kernel antialiases any polygon (:func:`area_coverage`).
 
-GL_LINE_SMOOTH / GL_POLYGON_SMOOTH leave the coverage computation to the implementation;
-Mesa's software rasterizer estimates the covered fraction of each pixel of the line's
-rectangle from sub-pixel samples, an approximation of the unweighted (box) version here.
+GL_LINE_SMOOTH / GL_POLYGON_SMOOTH leave the coverage computation to the implementation.
+The GL pipeline (softgl/engine/antialias.py) does what Mesa does for smooth lines: the box
+filter with the pixel square turned to the line's direction, i.e. the product of two 1-D
+overlaps, clamp(w/2 + 1/2 - |v|) across and clamp(min(u, L - u) + 1/2) along; it differs
+from the unweighted area here only where the line is not axis-aligned.  Smooth polygons
+with GL_NICEST use this module's exact-area idea (closed-form half-plane areas).
 """
 from __future__ import annotations
 
