@@ -25,17 +25,18 @@ TEST_SCENES = ["a_refraction_ior150", "b_transp_reflect", "c_recursion_L03", "d_
                "i_features", "j_orthographic"]
 
 
-def povray_command(scene_path, out_png, width, height, threads=1):
+def povray_command(scene_path, out_png, width, height, threads=1, antialias=False):
+    aa = ["+A0.3", "+AM1", "+R3", "-J"] if antialias else ["-A"]
     return ["povray", f"+I{os.path.basename(scene_path)}", f"+O{os.path.abspath(out_png)}",
-            f"+W{width}", f"+H{height}", "-A", "-D", "+FN8", "+Q9", f"+WT{threads}",
+            f"+W{width}", f"+H{height}", *aa, "-D", "+FN8", "+Q9", f"+WT{threads}",
             "File_Gamma=sRGB"]
 
 
-def render(scene_path, out_png, width, height, threads=1):
+def render(scene_path, out_png, width, height, threads=1, antialias=False):
     """Run POV-Ray on one scene; returns its reported trace time in seconds (or None)."""
     if shutil.which("povray") is None:
         raise RuntimeError("povray is not installed (apt-get install povray)")
-    cmd = povray_command(scene_path, out_png, width, height, threads)
+    cmd = povray_command(scene_path, out_png, width, height, threads, antialias)
     p = subprocess.run(cmd, cwd=os.path.dirname(os.path.abspath(scene_path)),
                        capture_output=True, text=True)
     if p.returncode != 0 or not os.path.exists(out_png):
@@ -55,12 +56,15 @@ def main(argv=None):
     ap.add_argument("-W", "--width", type=int, default=160)
     ap.add_argument("-H", "--height", type=int, default=120)
     ap.add_argument("--out", default=REFS)
+    ap.add_argument("--aa", action="store_true",
+                    help="+A0.3 +AM1 +R3 -J (adaptive antialiasing, no jitter): <scene>_<W>x<H>_aa.png")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     for name in args.scenes or TEST_SCENES:
         name = os.path.splitext(os.path.basename(name))[0]
-        out = os.path.join(args.out, f"{name}_{args.width}x{args.height}.png")
-        t = render(os.path.join(SCENES, name + ".pov"), out, args.width, args.height)
+        out = os.path.join(args.out, f"{name}_{args.width}x{args.height}{'_aa' if args.aa else ''}.png")
+        t = render(os.path.join(SCENES, name + ".pov"), out, args.width, args.height,
+                   antialias=args.aa)
         print(f"{name:24s} -> {os.path.relpath(out, ROOT)}  (POV-Ray trace {t} s)")
     return 0
 
