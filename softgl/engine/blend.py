@@ -12,6 +12,7 @@ from numba import njit
 from softgl.engine import fragment_state as F
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
+_BYTE_TO_FLOAT = np.arange(256) / 255.0          # exactly byte / 255.0 in float64
 
 
 @njit(inline="always", **_JIT)
@@ -147,6 +148,46 @@ def write_constant(row32, x0, n, packed, mask):
 @njit(**_JIT)
 def blend_logic_write(row, x0, n, rgba, mask, fsi, fsf):
     """Blend or logic op against the buffer row (H, 4 uint8), then masked write."""
+    if (fsi[F.BLEND] != 0 and fsi[F.LOGIC_OP] == 0 and fsi[F.COLOR_WRITE_MASK] == 15
+            and fsi[F.BLEND_SRC_RGB] == 6 and fsi[F.BLEND_SRC_A] == 6
+            and fsi[F.BLEND_DST_RGB] == 7 and fsi[F.BLEND_DST_A] == 7
+            and fsi[F.BLEND_EQ_RGB] == 0 and fsi[F.BLEND_EQ_A] == 0):
+        blend_over(row, x0, n, rgba, mask, fsi[F.ALPHA_BITS] == 0)
+    else:
+        blend_logic_write_general(row, x0, n, rgba, mask, fsi, fsf)
+
+
+@njit(**_JIT)
+def blend_over(row, x0, n, rgba, mask, force_alpha):
+    """blend_logic_write_general for the usual transparency setting, glBlendFunc(GL_SRC_ALPHA,
+    GL_ONE_MINUS_SRC_ALPHA) with GL_FUNC_ADD, no logic op, all channels written: the same
+    arithmetic in the same types (factors in float64, as blend_factor returns them; the
+    buffer's bytes / 255.0 looked up), without the per-fragment dispatch over factors and
+    equations."""
+    for i in range(n):
+        if not mask[i]:
+            continue
+        x = x0 + i
+        sr, sg, sb, sa = rgba[0, i], rgba[1, i], rgba[2, i], rgba[3, i]
+        fs = np.float64(sa)
+        fd = 1.0 - sa
+        dr = _BYTE_TO_FLOAT[row[x, 0]]
+        dg = _BYTE_TO_FLOAT[row[x, 1]]
+        db = _BYTE_TO_FLOAT[row[x, 2]]
+        row[x, 0] = to_unorm8(min(1.0, max(0.0, sr * fs + dr * fd)))
+        row[x, 1] = to_unorm8(min(1.0, max(0.0, sg * fs + dg * fd)))
+        row[x, 2] = to_unorm8(min(1.0, max(0.0, sb * fs + db * fd)))
+        if force_alpha:
+            row[x, 3] = 255
+        else:
+            da = _BYTE_TO_FLOAT[row[x, 3]]
+            row[x, 3] = to_unorm8(min(1.0, max(0.0, sa * fs + da * fd)))
+
+
+@njit(**_JIT)
+def blend_logic_write_general(row, x0, n, rgba, mask, fsi, fsf):
+    """Blend or logic op against the buffer row (H, 4 uint8), then masked write: every
+    factor, equation, logic op and write mask."""
     wmask = fsi[F.COLOR_WRITE_MASK]
     force_alpha = fsi[F.ALPHA_BITS] == 0
     blend = fsi[F.BLEND] != 0

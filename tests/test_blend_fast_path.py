@@ -1,0 +1,77 @@
+"""The transparency fast path of blending (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD, all
+channels written) gives the bytes of the general blend stage, on random colours and
+buffer contents with and without destination alpha; every other setting still takes the
+general path."""
+import numpy as np
+import pytest
+
+from softgl.engine import blend as B
+from softgl.engine import fragment_state as F
+
+W = 257
+
+
+def span(seed):
+    rng = np.random.default_rng(seed)
+    row = rng.integers(0, 256, (W + 8, 4)).astype(np.uint8)
+    rgba = rng.random((4, W)).astype(np.float32)
+    rgba[:, :6] = np.array([[0, 1, 0.5, 0.3, 1 / 255, 254.5 / 255]] * 4, np.float32)
+    rgba[3, 6:12] = (0.0, 1.0, 0.5, 0.75, 1e-7, 0.9999999)
+    mask = (rng.random(W) < 0.8).astype(np.uint8)
+    return row, rgba, mask
+
+
+def state(src=6, dst=7, eq=0, src_a=None, dst_a=None, eq_a=None, alpha_bits=8, wmask=15,
+          logic=False):
+    fsi = np.zeros(F.FSI_SIZE, np.int32)
+    fsi[F.BLEND] = 1
+    fsi[F.BLEND_SRC_RGB], fsi[F.BLEND_DST_RGB] = src, dst
+    fsi[F.BLEND_SRC_A] = src if src_a is None else src_a
+    fsi[F.BLEND_DST_A] = dst if dst_a is None else dst_a
+    fsi[F.BLEND_EQ_RGB] = eq
+    fsi[F.BLEND_EQ_A] = eq if eq_a is None else eq_a
+    fsi[F.ALPHA_BITS] = alpha_bits
+    fsi[F.COLOR_WRITE_MASK] = wmask
+    fsi[F.LOGIC_OP] = int(logic)
+    fsi[F.LOGIC_OP_MODE] = 6
+    fsf = np.zeros(F.FSF_SIZE, np.float32)
+    fsf[F.BLEND_COLOR:F.BLEND_COLOR + 4] = (0.2, 0.4, 0.6, 0.8)
+    return fsi, fsf
+
+
+@pytest.mark.parametrize("alpha_bits", [8, 0])
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_over_equals_general(seed, alpha_bits):
+    row, rgba, mask = span(seed)
+    fsi, fsf = state(alpha_bits=alpha_bits)
+    expected = row.copy()
+    B.blend_logic_write_general(expected, 3, W, rgba, mask.copy(), fsi, fsf)
+    fast = row.copy()
+    B.blend_over(fast, 3, W, rgba, mask.copy(), alpha_bits == 0)
+    np.testing.assert_array_equal(fast, expected)
+    dispatched = row.copy()
+    B.blend_logic_write(dispatched, 3, W, rgba, mask.copy(), fsi, fsf)
+    np.testing.assert_array_equal(dispatched, expected)
+    assert (fast[:3] == row[:3]).all() and (fast[3 + W:] == row[3 + W:]).all()
+    assert (fast[3:3 + W][mask == 0] == row[3:3 + W][mask == 0]).all()
+
+
+@pytest.mark.parametrize("setting", [
+    dict(src=1, dst=7),                       # ONE, ONE_MINUS_SRC_ALPHA
+    dict(src=6, dst=7, eq=1),                 # SUBTRACT
+    dict(src=6, dst=7, src_a=1, dst_a=0),     # separate alpha factors
+    dict(src=6, dst=7, eq_a=4),               # MAX for alpha
+    dict(src=6, dst=7, wmask=7),              # alpha not written
+    dict(src=6, dst=7, logic=True),           # logic op wins over blending
+])
+def test_other_settings_take_the_general_path(setting):
+    row, rgba, mask = span(4)
+    fsi, fsf = state(**setting)
+    expected = row.copy()
+    B.blend_logic_write_general(expected, 0, W, rgba, mask.copy(), fsi, fsf)
+    dispatched = row.copy()
+    B.blend_logic_write(dispatched, 0, W, rgba, mask.copy(), fsi, fsf)
+    np.testing.assert_array_equal(dispatched, expected)
+    over = row.copy()
+    B.blend_over(over, 0, W, rgba, mask.copy(), False)
+    assert not np.array_equal(over, expected)          # the setting matters
