@@ -9,6 +9,7 @@ boundary edges and vertices for GL_LINE and GL_POINT polygon modes, and fan tria
 for filling; facing is decided per polygon.
 """
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -28,15 +29,48 @@ class Lines:
     resets: np.ndarray        # (L,) bool: the line stipple counter restarts here
 
 
-@dataclass
 class Polygons:
-    triangles: np.ndarray     # (T, 3) fan triangles, in the polygon's vertex order
-    polygon: np.ndarray       # (T,) polygon each triangle belongs to
-    provoking: np.ndarray     # (T,) provoking vertex (of its polygon)
-    count: int                # number of polygons
-    edges: np.ndarray         # (E, 2) boundary edges v_i -> v_i+1 of every polygon
-    edge_polygon: np.ndarray  # (E,) polygon of each edge
-    corners: np.ndarray       # (E,) vertex at the start of each boundary edge
+    """The polygons of a draw: loops (P, k) vertex indices of each polygon in boundary
+    order, their fan triangles (T, 3) with the polygon and provoking vertex of each, and,
+    computed only when asked for (outlines, points, selection), the boundary edges."""
+
+    def __init__(self, loops, provoking_of_polygon):
+        self.loops = loops
+        P, k = loops.shape
+        self.count = P
+        if k == 3:                          # triangles are their own fans
+            self.triangles = loops
+            self.polygon = _ar(P)
+            self.provoking = provoking_of_polygon
+        else:                               # fan triangles (v0, v_j, v_j+1)
+            j = _ar(k - 2)
+            self.triangles = np.stack([np.repeat(loops[:, :1], k - 2, axis=1),
+                                       loops[:, 1 + j], loops[:, 2 + j]], axis=2).reshape(-1, 3)
+            self.polygon = np.repeat(_ar(P), k - 2)
+            self.provoking = np.repeat(provoking_of_polygon, k - 2)
+
+    def map_vertices(self, idx):
+        """Replace vertex numbers by idx[number] (glDrawElements' indices)."""
+        self.loops = idx[self.loops]
+        self.triangles = idx[self.triangles]
+        self.provoking = idx[self.provoking]
+        for derived in ("edges", "corners"):
+            self.__dict__.pop(derived, None)
+
+    @cached_property
+    def edges(self):
+        """(E, 2) boundary edges v_i -> v_i+1 of every polygon."""
+        return np.stack([self.loops, np.roll(self.loops, -1, axis=1)], axis=2).reshape(-1, 2)
+
+    @cached_property
+    def edge_polygon(self):
+        """(E,) polygon of each edge."""
+        return np.repeat(_ar(self.count), self.loops.shape[1])
+
+    @cached_property
+    def corners(self):
+        """(E,) vertex at the start of each boundary edge."""
+        return self.loops.reshape(-1)
 
 
 def _ar(n):
@@ -102,19 +136,10 @@ def _polygon_loops(mode, n):
 
 def polygons(mode, n):
     loops, prov = _polygon_loops(mode, n)
-    P, k = loops.shape if loops.size else (0, 3)
-    if P == 0:
-        z2 = np.zeros((0, 2), np.int64)
-        z = np.zeros(0, np.int64)
-        return Polygons(np.zeros((0, 3), np.int64), z, z, 0, z2, z, z)
-    # fan triangles (v0, v_j, v_j+1) of each polygon
-    j = _ar(k - 2)
-    tris = np.stack([np.repeat(loops[:, :1], k - 2, axis=1), loops[:, 1 + j], loops[:, 2 + j]],
-                    axis=2).reshape(-1, 3)
-    poly = np.repeat(_ar(P), k - 2)
-    tprov = np.repeat(prov, k - 2)
-    edges = np.stack([loops, np.roll(loops, -1, axis=1)], axis=2).reshape(-1, 2)
-    return Polygons(tris, poly, tprov, P, edges, np.repeat(_ar(P), k), loops.reshape(-1))
+    if loops.size == 0:
+        loops = np.zeros((0, 3), np.int64)
+        prov = np.zeros(0, np.int64)
+    return Polygons(loops, prov)
 
 
 def assemble(mode, n):

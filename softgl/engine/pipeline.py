@@ -101,12 +101,7 @@ def draw(ctx, mode, batch, indices=None):
                        vout.eye)
     else:
         if indices is not None:
-            idx = np.asarray(indices, np.int64)
-            prim.triangles = idx[prim.triangles]
-            prim.provoking = idx[prim.provoking]
-            if ctx.state.polygon_mode[0] != C.GL_FILL or ctx.state.polygon_mode[1] != C.GL_FILL:
-                prim.edges = idx[prim.edges]          # only outlines and points use them
-                prim.corners = idx[prim.corners]
+            prim.map_vertices(np.asarray(indices, np.int64))
         _draw_polygons(ctx, mode, vout, prim, setup)
     setup.inspect(ctx, mode)
 
