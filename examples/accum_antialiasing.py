@@ -1,4 +1,4 @@
-# reference: frames=1 size=320x160
+# reference: frames=1 size=256x128
 """Scene antialiasing with the accumulation buffer (§4.4, §3.3): the scene is drawn several
 times, each time through a projection moved by a fraction of a pixel (jittering), and the
 pictures are averaged in the accumulation buffer:

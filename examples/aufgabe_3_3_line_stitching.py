@@ -1,4 +1,4 @@
-# reference: frames=1 size=400x200
+# reference: frames=1 size=256x128
 """Aufgabe 3.3 (Line-Stitching): a room of four walls on a floor plate, every polygon filled
 in a colour and outlined in black, with the depth buffer on.
 

@@ -1,4 +1,4 @@
-# reference: frames=1 size=360x180
+# reference: frames=1 size=256x128
 """Aufgabe 4.4 (Hidden Lines): a rotating wire-frame torus with its hidden lines removed by
 the z-buffer, done both ways of §4.2.4 and §4.3.
 
