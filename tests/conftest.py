@@ -1,11 +1,35 @@
 """Shared fixtures: a fresh offscreen GL context per test, with GL errors recorded
 (softgl.ERROR_CHECKING off) or raised, as the test asks."""
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import softgl
 
-collect_ignore_glob = ["programs/*"]      # GLUT programs run by the render tests, not tests
+collect_ignore_glob = ["programs/*", "_*.py"]   # GLUT programs and helper scripts, not tests
+_warmers = []
+
+
+def pytest_collection_finish(session):
+    """Numba compiles on one core.  The ray tracer's kernels are the longest to compile
+    (minutes on a fresh checkout), so when ray tracer tests are selected a second process
+    compiles them into the kernel cache while the GL tests run on the first core; by the
+    time the ray tracer tests come, they load the cached code (or, if they come first,
+    compile it themselves as usual).  With a warm cache the warm-up takes a second."""
+    if any(Path(str(item.fspath)).name.startswith("test_raytrace") for item in session.items):
+        script = Path(__file__).with_name("_warm_raytrace.py")
+        _warmers.append(subprocess.Popen([sys.executable, str(script)],
+                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    for proc in _warmers:
+        if proc.poll() is None:
+            proc.kill()
+        proc.wait()
 
 
 @pytest.fixture
