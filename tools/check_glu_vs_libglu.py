@@ -10,7 +10,7 @@ PyOpenGL's OpenGL.GLU, softgl.GLU through `softgl.GLU.use_gl(OpenGL.GL)`. Compar
   back with glGetTexImage;
 * gluScaleImage outputs (bytes).
 
-Needs the Mesa venv (see /work/shared/mesa-reference.md) with numba added:
+Needs Mesa and a virtualenv with PyOpenGL and numba:
 
     python -m venv .mesa-venv && .mesa-venv/bin/pip install pyopengl numpy pillow numba
     .mesa-venv/bin/python tools/check_glu_vs_libglu.py [--write]
