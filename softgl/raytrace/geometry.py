@@ -404,10 +404,32 @@ def prim_hits(pi, pf, k, ox, oy, oz, dx, dy, dz):
 
 
 @jit_inline
+def _nearest_in_range(n, t0, t1, t2, t3, s0, s1, s2, s3, tmin, tmax):
+    """The smallest of the first n crossings t0..t3 with tmin < t < tmax, and its surface."""
+    best = INF
+    bs = 0
+    if n > 0 and t0 > tmin and t0 < tmax:
+        best = t0
+        bs = s0
+    if n > 1 and t1 > tmin and t1 < tmax and t1 < best:
+        best = t1
+        bs = s1
+    if n > 2 and t2 > tmin and t2 < tmax and t2 < best:
+        best = t2
+        bs = s2
+    if n > 3 and t3 > tmin and t3 < tmax and t3 < best:
+        best = t3
+        bs = s3
+    return best, bs
+
+
+@jit_inline
 def nearest_hit(pi, pf, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
     """Nearest crossing of primitive k with tmin < t < tmax: (t, surface) or (INF, 0)."""
     typ = pi[k, 0]
-    if typ == SPHERE and not (pi[k, 2] & HAS_XFORM):
+    if typ == SPHERE:
+        if pi[k, 2] & HAS_XFORM:     # an ellipsoid: the same quadratic in object space
+            ox, oy, oz, dx, dy, dz = to_object(pf, k, ox, oy, oz, dx, dy, dz)
         n, t0, t1 = sphere_hits(pf, k, ox, oy, oz, dx, dy, dz)
         if n == 0:
             return INF, 0
@@ -421,37 +443,12 @@ def nearest_hit(pi, pf, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
         if t > tmin and t < tmax:
             return t, 0
         return INF, 0
-    if typ == SPHERE:
-        # transformed (ellipsoid): the same quadratic in object space
-        ox, oy, oz, dx, dy, dz = to_object(pf, k, ox, oy, oz, dx, dy, dz)
-        n, t0, t1 = sphere_hits(pf, k, ox, oy, oz, dx, dy, dz)
-        if n == 0:
-            return INF, 0
-        if t0 > tmin and t0 < tmax:
-            return t0, 0
-        if t1 > tmin and t1 < tmax:
-            return t1, 0
-        return INF, 0
     if typ == CYLINDER or typ == CONE:
         if pi[k, 2] & HAS_XFORM:
             ox, oy, oz, dx, dy, dz = to_object(pf, k, ox, oy, oz, dx, dy, dz)
         n, t0, t1, t2, t3, s0, s1, s2, s3 = _cone_hits(pf, k, (pi[k, 2] & OPEN) != 0,
                                                         ox, oy, oz, dx, dy, dz)
-        best = INF
-        bs = 0
-        if n > 0 and t0 > tmin and t0 < tmax:
-            best = t0
-            bs = s0
-        if n > 1 and t1 > tmin and t1 < tmax and t1 < best:
-            best = t1
-            bs = s1
-        if n > 2 and t2 > tmin and t2 < tmax and t2 < best:
-            best = t2
-            bs = s2
-        if n > 3 and t3 > tmin and t3 < tmax and t3 < best:
-            best = t3
-            bs = s3
-        return best, bs
+        return _nearest_in_range(n, t0, t1, t2, t3, s0, s1, s2, s3, tmin, tmax)
     if typ == PLANE:
         dn = pf[k, 0] * dx + pf[k, 1] * dy + pf[k, 2] * dz
         if dn != 0.0:
@@ -470,21 +467,7 @@ def nearest_hit(pi, pf, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
                 return t1, s1
         return INF, 0
     n, t0, t1, t2, t3, s0, s1, s2, s3 = prim_hits(pi, pf, k, ox, oy, oz, dx, dy, dz)
-    best = INF
-    bs = 0
-    if n > 0 and t0 > tmin and t0 < tmax and t0 < best:
-        best = t0
-        bs = s0
-    if n > 1 and t1 > tmin and t1 < tmax and t1 < best:
-        best = t1
-        bs = s1
-    if n > 2 and t2 > tmin and t2 < tmax and t2 < best:
-        best = t2
-        bs = s2
-    if n > 3 and t3 > tmin and t3 < tmax and t3 < best:
-        best = t3
-        bs = s3
-    return best, bs
+    return _nearest_in_range(n, t0, t1, t2, t3, s0, s1, s2, s3, tmin, tmax)
 
 
 @jit
