@@ -9,10 +9,14 @@ buffers either, and the images must stay comparable with theirs.
 import numpy as np
 from numba import njit
 
+from softgl.GL import constants as C
 from softgl.engine import fragment_state as F
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
 _BYTE_TO_FLOAT = np.arange(256) / 255.0          # exactly byte / 255.0 in float64
+_SRC_ALPHA = F.BLEND_FACTORS[C.GL_SRC_ALPHA]
+_ONE_MINUS_SRC_ALPHA = F.BLEND_FACTORS[C.GL_ONE_MINUS_SRC_ALPHA]
+_FUNC_ADD = F.BLEND_EQUATIONS[C.GL_FUNC_ADD]
 
 
 @njit(inline="always", **_JIT)
@@ -149,9 +153,10 @@ def write_constant(row32, x0, n, packed, mask):
 def blend_logic_write(row, x0, n, rgba, mask, fsi, fsf):
     """Blend or logic op against the buffer row (H, 4 uint8), then masked write."""
     if (fsi[F.BLEND] != 0 and fsi[F.LOGIC_OP] == 0 and fsi[F.COLOR_WRITE_MASK] == 15
-            and fsi[F.BLEND_SRC_RGB] == 6 and fsi[F.BLEND_SRC_A] == 6
-            and fsi[F.BLEND_DST_RGB] == 7 and fsi[F.BLEND_DST_A] == 7
-            and fsi[F.BLEND_EQ_RGB] == 0 and fsi[F.BLEND_EQ_A] == 0):
+            and fsi[F.BLEND_SRC_RGB] == _SRC_ALPHA and fsi[F.BLEND_SRC_A] == _SRC_ALPHA
+            and fsi[F.BLEND_DST_RGB] == _ONE_MINUS_SRC_ALPHA
+            and fsi[F.BLEND_DST_A] == _ONE_MINUS_SRC_ALPHA
+            and fsi[F.BLEND_EQ_RGB] == _FUNC_ADD and fsi[F.BLEND_EQ_A] == _FUNC_ADD):
         blend_over(row, x0, n, rgba, mask, fsi[F.ALPHA_BITS] == 0)
     else:
         blend_logic_write_general(row, x0, n, rgba, mask, fsi, fsf)

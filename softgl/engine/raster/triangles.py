@@ -260,8 +260,9 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             p0 = a0 * q0
             pbase[k] = p0
             pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
-        fast = const and K == 4 and FR.constant_path(fsi, is_polygon)
-        smooth_fast = not const and K == 4 and FR.constant_path(fsi, is_polygon)
+        only_depth = K == 4 and FR.constant_path(fsi, is_polygon)   # a fused span will do
+        fast = const and only_depth
+        smooth_fast = only_depth and not const
         packed = FR.pack_constant(const_rgba, fsi)
         for y in range(ra, rb + 1):
             xl = xlo
