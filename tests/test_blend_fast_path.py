@@ -21,6 +21,11 @@ def span(seed):
     return row, rgba, mask
 
 
+def packed(row):
+    """The uint32 view of an RGBA8 row, as the framebuffer's colors32 holds it."""
+    return np.ascontiguousarray(row).view(np.uint32)[:, 0]
+
+
 def state(src=6, dst=7, eq=0, src_a=None, dst_a=None, eq_a=None, alpha_bits=8, wmask=15,
           logic=False):
     fsi = np.zeros(F.FSI_SIZE, np.int32)
@@ -47,10 +52,10 @@ def test_over_equals_general(seed, alpha_bits):
     expected = row.copy()
     B.blend_logic_write_general(expected, 3, W, rgba, mask.copy(), fsi, fsf)
     fast = row.copy()
-    B.blend_over(fast, 3, W, rgba, mask.copy(), alpha_bits == 0)
+    B.blend_over(packed(fast), 3, W, rgba, mask.copy(), alpha_bits == 0)
     np.testing.assert_array_equal(fast, expected)
     dispatched = row.copy()
-    B.blend_logic_write(dispatched, 3, W, rgba, mask.copy(), fsi, fsf)
+    B.blend_logic_write(dispatched, packed(dispatched), 3, W, rgba, mask.copy(), fsi, fsf)
     np.testing.assert_array_equal(dispatched, expected)
     assert (fast[:3] == row[:3]).all() and (fast[3 + W:] == row[3 + W:]).all()
     assert (fast[3:3 + W][mask == 0] == row[3:3 + W][mask == 0]).all()
@@ -70,8 +75,8 @@ def test_other_settings_take_the_general_path(setting):
     expected = row.copy()
     B.blend_logic_write_general(expected, 0, W, rgba, mask.copy(), fsi, fsf)
     dispatched = row.copy()
-    B.blend_logic_write(dispatched, 0, W, rgba, mask.copy(), fsi, fsf)
+    B.blend_logic_write(dispatched, packed(dispatched), 0, W, rgba, mask.copy(), fsi, fsf)
     np.testing.assert_array_equal(dispatched, expected)
     over = row.copy()
-    B.blend_over(over, 0, W, rgba, mask.copy(), False)
+    B.blend_over(packed(over), 0, W, rgba, mask.copy(), False)
     assert not np.array_equal(over, expected)          # the setting matters

@@ -6,8 +6,12 @@
   stencil-rejected one not the depth buffer), for triangles, lines, points, glDrawPixels
   and glBitmap fragments alike;
 - every stencil op including the wrap variants, value and write masks;
-- every blend factor and equation on random colours against the formula (blending in
-  float, the result rounded to 8 bits; Mesa's llvmpipe blends in unorm8, within one level);
+- every blend factor and equation on random colours against the formula in unorm8
+  arithmetic as llvmpipe evaluates it (source, destination, constant colour and factors
+  as bytes, each product x y / 255 rounded as t + (t >> 8) + 128 >> 8, t = x y, the two
+  products added or subtracted with saturation: llvmpipe's bytes exactly, measured over
+  random buffers for nine settings), and within two levels of the real-valued formula
+  (the source and each product round on their own);
 - all sixteen logic ops against Python's bitwise operators; dithering is on by default and
   the identity on RGBA8 buffers.
 """
@@ -299,20 +303,21 @@ FACTORS = ("ZERO", "ONE", "SRC_COLOR", "ONE_MINUS_SRC_COLOR", "DST_COLOR",
 EQUATIONS = ("FUNC_ADD", "FUNC_SUBTRACT", "FUNC_REVERSE_SUBTRACT", "MIN", "MAX")
 
 
-def factor(name, s, d, c):
+def factor(name, s, d, c, one_value=1.0):
     """(..., 4) blend factors of the spec's Table 4.2."""
-    one = np.ones_like(s)
+    one = np.ones_like(s) * one_value
     sa, da, ca = s[..., 3:4], d[..., 3:4], c[..., 3:4]
     if name == "SRC_ALPHA_SATURATE":
-        f = np.minimum(sa, 1 - da) * one
-        f[..., 3] = 1.0
+        f = np.minimum(sa, one_value - da) * np.ones_like(s)
+        f[..., 3] = one_value
         return f
-    table = {"ZERO": 0 * one, "ONE": one, "SRC_COLOR": s, "ONE_MINUS_SRC_COLOR": 1 - s,
-             "DST_COLOR": d, "ONE_MINUS_DST_COLOR": 1 - d, "SRC_ALPHA": sa * one,
-             "ONE_MINUS_SRC_ALPHA": (1 - sa) * one, "DST_ALPHA": da * one,
-             "ONE_MINUS_DST_ALPHA": (1 - da) * one, "CONSTANT_COLOR": c * one,
-             "ONE_MINUS_CONSTANT_COLOR": (1 - c) * one, "CONSTANT_ALPHA": ca * one,
-             "ONE_MINUS_CONSTANT_ALPHA": (1 - ca) * one}
+    ones = np.ones_like(s)
+    table = {"ZERO": 0 * one, "ONE": one, "SRC_COLOR": s, "ONE_MINUS_SRC_COLOR": one_value - s,
+             "DST_COLOR": d, "ONE_MINUS_DST_COLOR": one_value - d, "SRC_ALPHA": sa * ones,
+             "ONE_MINUS_SRC_ALPHA": (one_value - sa) * ones, "DST_ALPHA": da * ones,
+             "ONE_MINUS_DST_ALPHA": (one_value - da) * ones, "CONSTANT_COLOR": c * ones,
+             "ONE_MINUS_CONSTANT_COLOR": (one_value - c) * ones, "CONSTANT_ALPHA": ca * ones,
+             "ONE_MINUS_CONSTANT_ALPHA": (one_value - ca) * ones}
     return table[name]
 
 
@@ -323,7 +328,25 @@ def blend_formula(eq, s, d, fs, fd):
     return np.floor(np.clip(out, 0, 1) * 255 + 0.5)
 
 
+def unorm8(c):
+    """Float colours to bytes as llvmpipe converts them (float32 c * 255, nearest even)."""
+    return np.rint(np.clip(c.astype(np.float32), 0, 1) * np.float32(255)).astype(np.int64)
+
+
+def mul_unorm8(x, y):
+    t = x * y
+    return (t + (t >> 8) + 128) >> 8
+
+
+def blend_formula_unorm8(eq, s, d, fs, fd):
+    a, b = mul_unorm8(s, fs), mul_unorm8(d, fd)
+    out = {"FUNC_ADD": a + b, "FUNC_SUBTRACT": a - b, "FUNC_REVERSE_SUBTRACT": b - a,
+           "MIN": np.minimum(s, d), "MAX": np.maximum(s, d)}[eq]
+    return np.clip(out, 0, 255)
+
+
 def blend_case(gl, src_rgb, dst_rgb, src_a, dst_a, eq_rgb, eq_a, seed):
+    """(largest difference from the unorm8 formula, from the real-valued formula)."""
     rng = np.random.default_rng(seed)
     dst8 = rng.integers(0, 256, (N, N, 4))
     src = rng.random((N, N, 4)).astype(np.float32)
@@ -337,34 +360,44 @@ def blend_case(gl, src_rgb, dst_rgb, src_a, dst_a, eq_rgb, eq_a, seed):
     gl.glRasterPos2i(0, 0)
     gl.glDrawPixels(N, N, gl.GL_RGBA, gl.GL_FLOAT, src)
     got = read_color(gl)
-    s = src.astype(np.float64)
-    d = dst8 / 255.0
-    c = np.broadcast_to(const.astype(np.float64), s.shape)
-    want = np.empty((N, N, 4))
-    want[..., :3] = blend_formula(eq_rgb, s, d, factor(src_rgb, s, d, c),
-                                  factor(dst_rgb, s, d, c))[..., :3]
-    want[..., 3] = blend_formula(eq_a, s, d, factor(src_a, s, d, c),
-                                 factor(dst_a, s, d, c))[..., 3]
-    return np.abs(got - want).max()
+    diffs = []
+    for exact in (True, False):
+        if exact:
+            s, d, c = unorm8(src), dst8, np.broadcast_to(unorm8(const), src.shape)
+            formula, one = blend_formula_unorm8, 255
+        else:
+            s, d = src.astype(np.float64), dst8 / 255.0
+            c = np.broadcast_to(const.astype(np.float64), s.shape)
+            formula, one = blend_formula, 1.0
+        want = np.empty((N, N, 4))
+        want[..., :3] = formula(eq_rgb, s, d, factor(src_rgb, s, d, c, one),
+                                factor(dst_rgb, s, d, c, one))[..., :3]
+        want[..., 3] = formula(eq_a, s, d, factor(src_a, s, d, c, one),
+                               factor(dst_a, s, d, c, one))[..., 3]
+        diffs.append(np.abs(got - want).max())
+    return tuple(diffs)
 
 
 @pytest.mark.parametrize("name", FACTORS)
 def test_each_source_factor(gl, name):
-    assert blend_case(gl, name, "ONE_MINUS_SRC_ALPHA", name, "ONE", "FUNC_ADD", "FUNC_ADD",
-                      FACTORS.index(name)) <= 1
+    exact, real = blend_case(gl, name, "ONE_MINUS_SRC_ALPHA", name, "ONE", "FUNC_ADD",
+                             "FUNC_ADD", FACTORS.index(name))
+    assert exact == 0 and real <= 2
 
 
 @pytest.mark.parametrize("name", FACTORS)
 def test_each_destination_factor(gl, name):
-    assert blend_case(gl, "SRC_ALPHA", name, "ONE", name, "FUNC_ADD", "FUNC_ADD",
-                      100 + FACTORS.index(name)) <= 1
+    exact, real = blend_case(gl, "SRC_ALPHA", name, "ONE", name, "FUNC_ADD", "FUNC_ADD",
+                             100 + FACTORS.index(name))
+    assert exact == 0 and real <= 2
 
 
 @pytest.mark.parametrize("eq", EQUATIONS)
 def test_each_equation(gl, eq):
-    assert blend_case(gl, "SRC_COLOR", "ONE_MINUS_DST_COLOR", "DST_ALPHA", "CONSTANT_ALPHA",
-                      eq, EQUATIONS[(EQUATIONS.index(eq) + 2) % 5],
-                      200 + EQUATIONS.index(eq)) <= 1
+    exact, real = blend_case(gl, "SRC_COLOR", "ONE_MINUS_DST_COLOR", "DST_ALPHA",
+                             "CONSTANT_ALPHA", eq, EQUATIONS[(EQUATIONS.index(eq) + 2) % 5],
+                             200 + EQUATIONS.index(eq))
+    assert exact == 0 and real <= 2
 
 
 def test_blend_func_sets_both_and_src_alpha_over(gl):

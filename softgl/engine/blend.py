@@ -3,6 +3,12 @@
 Fragment colours arrive as float32 RGBA in [0, 1] (clamped by the caller); the colour
 buffers are RGBA8.  Conversion to 8 bits rounds to nearest even in float32, as llvmpipe's
 unorm conversion does.
+Blending is done as llvmpipe does it for an 8-bit buffer, in unorm8 integers: the source
+colour is converted to 8 bits first, every factor is an 8-bit value, each product x y / 255
+is t = x y, (t + (t >> 8) + 128) >> 8, and the two products are added or subtracted with
+saturation.  (Measured on llvmpipe with glDrawPixels and GL_POINTS over random buffer
+contents: the same bytes for every pixel of nine factor/equation settings, where blending
+in float and rounding once differs in a quarter of the channels.)
 Dithering (GL_DITHER) is the identity here: Mesa's gallium drivers do not dither 8-bit
 buffers either, and the images must stay comparable with theirs.
 """
@@ -13,7 +19,6 @@ from softgl.GL import constants as C
 from softgl.engine import fragment_state as F
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
-_BYTE_TO_FLOAT = np.arange(256) / 255.0          # exactly byte / 255.0 in float64
 _SRC_ALPHA = F.BLEND_FACTORS[C.GL_SRC_ALPHA]
 _ONE_MINUS_SRC_ALPHA = F.BLEND_FACTORS[C.GL_ONE_MINUS_SRC_ALPHA]
 _FUNC_ADD = F.BLEND_EQUATIONS[C.GL_FUNC_ADD]
@@ -23,11 +28,11 @@ _FUNC_ADD = F.BLEND_EQUATIONS[C.GL_FUNC_ADD]
 def to_unorm8(c):
     """[0, 1] float -> 0..255 as llvmpipe converts: c * 255 in float32, rounded to nearest
     even (so 0.3 -> 76.5 -> 76); the value is clamped first."""
-    if c <= 0.0:
-        return 0
-    if c >= 1.0:
-        return 255
-    return int(np.rint(np.float32(c) * np.float32(255.0)))
+    v = np.float32(c)
+    v = v if v > 0.0 else np.float32(0.0)          # NaN -> 0 as well
+    v = v if v < 1.0 else np.float32(1.0)
+    # an int32 result: a float32 -> int32 conversion vectorises, one to int64 does not
+    return np.int32(np.rint(v * np.float32(255.0)))
 
 
 @njit(inline="always", **_JIT)
@@ -37,58 +42,61 @@ def pack_rgba8(r, g, b, a):
 
 
 @njit(inline="always", **_JIT)
-def blend_factor(code, channel, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca):
-    """The blend factor `code` (fragment_state.BLEND_FACTORS) for one channel (0..3)."""
-    s = sr if channel == 0 else (sg if channel == 1 else (sb if channel == 2 else sa))
-    d = dr if channel == 0 else (dg if channel == 1 else (db if channel == 2 else da))
-    c = cr if channel == 0 else (cg if channel == 1 else (cb if channel == 2 else ca))
+def mul_unorm8(x, y):
+    """x y / 255 for 8-bit x, y, llvmpipe's rounding: t + (t >> 8) + 128, shifted by 8."""
+    t = np.int32(x) * np.int32(y)
+    return (t + (t >> 8) + 128) >> 8
+
+
+@njit(inline="always", **_JIT)
+def blend_factor(code, channel, s, d, c):
+    """The 8-bit blend factor `code` (fragment_state.BLEND_FACTORS) for one channel (0..3);
+    s, d, c: the source, destination and constant colours as 4 unorm8 values each."""
     if code == 0:
-        return 0.0
+        return 0
     if code == 1:
-        return 1.0
+        return 255
     if code == 2:
-        return s
+        return s[channel]
     if code == 3:
-        return 1.0 - s
+        return 255 - s[channel]
     if code == 4:
-        return d
+        return d[channel]
     if code == 5:
-        return 1.0 - d
+        return 255 - d[channel]
     if code == 6:
-        return sa
+        return s[3]
     if code == 7:
-        return 1.0 - sa
+        return 255 - s[3]
     if code == 8:
-        return da
+        return d[3]
     if code == 9:
-        return 1.0 - da
+        return 255 - d[3]
     if code == 10:
-        return c
+        return c[channel]
     if code == 11:
-        return 1.0 - c
+        return 255 - c[channel]
     if code == 12:
-        return ca
+        return c[3]
     if code == 13:
-        return 1.0 - ca
+        return 255 - c[3]
     # GL_SRC_ALPHA_SATURATE: min(As, 1 - Ad) for RGB, 1 for alpha
     if channel == 3:
-        return 1.0
-    return min(sa, 1.0 - da)
+        return 255
+    return min(s[3], 255 - d[3])
 
 
 @njit(inline="always", **_JIT)
 def blend_equation(eq, s, fs, d, fd):
-    if eq == 0:
-        v = s * fs + d * fd
-    elif eq == 1:
-        v = s * fs - d * fd
-    elif eq == 2:
-        v = d * fd - s * fs
-    elif eq == 3:
-        v = min(s, d)
-    else:
-        v = max(s, d)
-    return min(1.0, max(0.0, v))
+    """One channel of the blend equation on unorm8 values, saturated to 0..255."""
+    if eq == 3:
+        return min(s, d)
+    if eq == 4:
+        return max(s, d)
+    a = mul_unorm8(s, fs)
+    b = mul_unorm8(d, fd)
+    v = a + b if eq == 0 else (a - b if eq == 1 else b - a)
+    return min(255, max(0, v))
 
 
 @njit(inline="always", **_JIT)
@@ -133,60 +141,54 @@ def logic_op(op, s, d):
 
 @njit(**_JIT)
 def write_simple(row32, x0, n, rgba, mask, force_alpha):
-    """Write fragments straight into a colour row (no blend, logic op or mask)."""
+    """Write fragments straight into a colour row (no blend, logic op or mask).  Written
+    without branches (a select keeps a dead fragment's pixel), so LLVM vectorises it."""
+    run = row32[x0:x0 + n]
     for i in range(n):
-        if mask[i]:
-            a = 255 if force_alpha else to_unorm8(rgba[3, i])
-            row32[x0 + i] = pack_rgba8(to_unorm8(rgba[0, i]), to_unorm8(rgba[1, i]),
-                                       to_unorm8(rgba[2, i]), a)
+        a = 255 if force_alpha else to_unorm8(rgba[3, i])
+        p = pack_rgba8(to_unorm8(rgba[0, i]), to_unorm8(rgba[1, i]), to_unorm8(rgba[2, i]), a)
+        run[i] = p if mask[i] != 0 else run[i]
 
 
 @njit(**_JIT)
 def write_constant(row32, x0, n, packed, mask):
     """Write one packed colour to every live fragment of the span."""
+    run = row32[x0:x0 + n]
     for i in range(n):
-        if mask[i]:
-            row32[x0 + i] = packed
+        run[i] = packed if mask[i] != 0 else run[i]
 
 
 @njit(**_JIT)
-def blend_logic_write(row, x0, n, rgba, mask, fsi, fsf):
-    """Blend or logic op against the buffer row (H, 4 uint8), then masked write."""
+def blend_logic_write(row, row32, x0, n, rgba, mask, fsi, fsf):
+    """Blend or logic op against the buffer row (row: (W, 4) uint8, row32: the same pixels
+    as uint32), then masked write."""
     if (fsi[F.BLEND] != 0 and fsi[F.LOGIC_OP] == 0 and fsi[F.COLOR_WRITE_MASK] == 15
             and fsi[F.BLEND_SRC_RGB] == _SRC_ALPHA and fsi[F.BLEND_SRC_A] == _SRC_ALPHA
             and fsi[F.BLEND_DST_RGB] == _ONE_MINUS_SRC_ALPHA
             and fsi[F.BLEND_DST_A] == _ONE_MINUS_SRC_ALPHA
             and fsi[F.BLEND_EQ_RGB] == _FUNC_ADD and fsi[F.BLEND_EQ_A] == _FUNC_ADD):
-        blend_over(row, x0, n, rgba, mask, fsi[F.ALPHA_BITS] == 0)
+        blend_over(row32, x0, n, rgba, mask, fsi[F.ALPHA_BITS] == 0)
     else:
         blend_logic_write_general(row, x0, n, rgba, mask, fsi, fsf)
 
 
 @njit(**_JIT)
-def blend_over(row, x0, n, rgba, mask, force_alpha):
+def blend_over(row32, x0, n, rgba, mask, force_alpha):
     """blend_logic_write_general for the usual transparency setting, glBlendFunc(GL_SRC_ALPHA,
     GL_ONE_MINUS_SRC_ALPHA) with GL_FUNC_ADD, no logic op, all channels written: the same
-    arithmetic in the same types (factors in float64, as blend_factor returns them; the
-    buffer's bytes / 255.0 looked up), without the per-fragment dispatch over factors and
-    equations."""
+    integer arithmetic on the packed pixels, without branches, so that LLVM vectorises the
+    loop (32-bit lanes throughout)."""
+    run = row32[x0:x0 + n]
     for i in range(n):
-        if not mask[i]:
-            continue
-        x = x0 + i
-        sr, sg, sb, sa = rgba[0, i], rgba[1, i], rgba[2, i], rgba[3, i]
-        fs = np.float64(sa)
-        fd = 1.0 - sa
-        dr = _BYTE_TO_FLOAT[row[x, 0]]
-        dg = _BYTE_TO_FLOAT[row[x, 1]]
-        db = _BYTE_TO_FLOAT[row[x, 2]]
-        row[x, 0] = to_unorm8(min(1.0, max(0.0, sr * fs + dr * fd)))
-        row[x, 1] = to_unorm8(min(1.0, max(0.0, sg * fs + dg * fd)))
-        row[x, 2] = to_unorm8(min(1.0, max(0.0, sb * fs + db * fd)))
-        if force_alpha:
-            row[x, 3] = 255
-        else:
-            da = _BYTE_TO_FLOAT[row[x, 3]]
-            row[x, 3] = to_unorm8(min(1.0, max(0.0, sa * fs + da * fd)))
+        d = np.int32(run[i])
+        sa = to_unorm8(rgba[3, i])
+        fd = 255 - sa
+        r = min(255, mul_unorm8(to_unorm8(rgba[0, i]), sa) + mul_unorm8(d & 0xFF, fd))
+        g = min(255, mul_unorm8(to_unorm8(rgba[1, i]), sa) + mul_unorm8((d >> 8) & 0xFF, fd))
+        b = min(255, mul_unorm8(to_unorm8(rgba[2, i]), sa) + mul_unorm8((d >> 16) & 0xFF, fd))
+        a = min(255, mul_unorm8(sa, sa) + mul_unorm8((d >> 24) & 0xFF, fd))
+        p = np.uint32(pack_rgba8(r, g, b, 255 if force_alpha else a))
+        run[i] = p if mask[i] != 0 else np.uint32(d)
 
 
 @njit(**_JIT)
@@ -201,39 +203,29 @@ def blend_logic_write_general(row, x0, n, rgba, mask, fsi, fsf):
     src_rgb, dst_rgb = fsi[F.BLEND_SRC_RGB], fsi[F.BLEND_DST_RGB]
     src_a, dst_a = fsi[F.BLEND_SRC_A], fsi[F.BLEND_DST_A]
     eq_rgb, eq_a = fsi[F.BLEND_EQ_RGB], fsi[F.BLEND_EQ_A]
-    cr, cg, cb, ca = fsf[F.BLEND_COLOR], fsf[F.BLEND_COLOR + 1], fsf[F.BLEND_COLOR + 2], fsf[F.BLEND_COLOR + 3]
+    # colours as tuples of four int32 (no per-span allocation)
+    const = (to_unorm8(fsf[F.BLEND_COLOR]), to_unorm8(fsf[F.BLEND_COLOR + 1]),
+             to_unorm8(fsf[F.BLEND_COLOR + 2]), to_unorm8(fsf[F.BLEND_COLOR + 3]))
     for i in range(n):
         if not mask[i]:
             continue
         x = x0 + i
-        sr, sg, sb, sa = rgba[0, i], rgba[1, i], rgba[2, i], rgba[3, i]
-        if force_alpha:
-            sa_w = 1.0
-        else:
-            sa_w = sa
-        out = (to_unorm8(sr), to_unorm8(sg), to_unorm8(sb), to_unorm8(sa_w))
-        if logic:
-            out = (logic_op(op, out[0], row[x, 0]), logic_op(op, out[1], row[x, 1]),
-                   logic_op(op, out[2], row[x, 2]), logic_op(op, out[3], row[x, 3]))
-        elif blend:
-            dr = row[x, 0] / 255.0
-            dg = row[x, 1] / 255.0
-            db = row[x, 2] / 255.0
-            da = 1.0 if force_alpha else row[x, 3] / 255.0
-            r = blend_equation(eq_rgb, sr, blend_factor(src_rgb, 0, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca),
-                               dr, blend_factor(dst_rgb, 0, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca))
-            g = blend_equation(eq_rgb, sg, blend_factor(src_rgb, 1, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca),
-                               dg, blend_factor(dst_rgb, 1, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca))
-            b = blend_equation(eq_rgb, sb, blend_factor(src_rgb, 2, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca),
-                               db, blend_factor(dst_rgb, 2, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca))
-            a = blend_equation(eq_a, sa, blend_factor(src_a, 3, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca),
-                               da, blend_factor(dst_a, 3, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca))
-            out = (to_unorm8(r), to_unorm8(g), to_unorm8(b), 255 if force_alpha else to_unorm8(a))
-        if wmask & 1:
-            row[x, 0] = out[0]
-        if wmask & 2:
-            row[x, 1] = out[1]
-        if wmask & 4:
-            row[x, 2] = out[2]
-        if wmask & 8:
-            row[x, 3] = 255 if force_alpha else out[3]
+        src = (to_unorm8(rgba[0, i]), to_unorm8(rgba[1, i]), to_unorm8(rgba[2, i]),
+               to_unorm8(rgba[3, i]))
+        # no alpha bits: the destination alpha reads as 1
+        dst = (np.int32(row[x, 0]), np.int32(row[x, 1]), np.int32(row[x, 2]),
+               np.int32(255) if force_alpha else np.int32(row[x, 3]))
+        for c in range(4):
+            if not wmask & (1 << c):
+                continue
+            if force_alpha and c == 3:
+                v = 255
+            elif logic:
+                v = logic_op(op, src[c], dst[c])
+            elif blend:
+                sf, df, eq = (src_rgb, dst_rgb, eq_rgb) if c < 3 else (src_a, dst_a, eq_a)
+                v = blend_equation(eq, src[c], blend_factor(sf, c, src, dst, const), dst[c],
+                                   blend_factor(df, c, src, dst, const))
+            else:
+                v = src[c]
+            row[x, c] = v

@@ -139,7 +139,8 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
             B.write_simple(colors32[draw_bufs[k], y], x0, n, rgba, mask, force_alpha)
     else:
         for k in range(draw_bufs.shape[0]):
-            B.blend_logic_write(colors[draw_bufs[k], y], x0, n, rgba, mask, fsi, fsf)
+            B.blend_logic_write(colors[draw_bufs[k], y], colors32[draw_bufs[k], y], x0, n, rgba,
+                                    mask, fsi, fsf)
     if wi >= 0:
         INS.end(fsi, fsf, wk, y, x0 + wi, colors, depth, stencil, draw_bufs, True)
 
@@ -178,14 +179,18 @@ def shade_constant_span(y, x0, n, zs, zx, packed, colors32, depth, draw_bufs, fs
     func = fsi[F.DEPTH_FUNC]
     dwrite = fsi[F.DEPTH_WRITE] != 0
     if func == F.FUNC_LESS and dwrite and write_color and nbuf == 1:
-        row = colors32[draw_bufs[0], y]
-        for i in range(n):                   # the common case as one vectorisable loop
-            zf = min(1.0, max(0.0, zs + zx * i))
-            z = np.uint32(zf * DEPTH_MAX + 0.5)
-            zb = drow[x0 + i]
-            ok = z < zb
-            drow[x0 + i] = z if ok else zb
-            row[x0 + i] = packed if ok else row[x0 + i]
+        # the common case as one loop that LLVM vectorises: the column index converted
+        # from int32 (a packed conversion; int64 -> double is not), unconditional stores
+        # (min() for the depth, a select for the colour: no masked stores)
+        drun = drow[x0:x0 + n]
+        crun = colors32[draw_bufs[0], y, x0:x0 + n]
+        for i in range(n):
+            zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
+            z = np.uint32(np.int32(zf * DEPTH_MAX + 0.5))
+            zb = drun[i]
+            c = crun[i]
+            drun[i] = min(z, zb)
+            crun[i] = packed if z < zb else c
         return
     for i in range(n):
         zf = min(1.0, max(0.0, zs + zx * i))

@@ -74,12 +74,13 @@ def depth_test(depth_row, x0, n, z, mask, func, write):
                     depth_row[x0 + i] = z[i]
         return
     if func == F.FUNC_LESS:            # the common case, kept as a tight vectorisable loop
+        run = depth_row[x0:x0 + n]
         for i in range(n):
-            zb = depth_row[x0 + i]
+            zb = run[i]
             ok = mask[i] != 0 and z[i] < zb
             mask[i] = ok
-            if write:
-                depth_row[x0 + i] = z[i] if ok else zb
+            if write:                  # an unconditional store (no masked store)
+                run[i] = z[i] if ok else zb
         return
     for i in range(n):
         if mask[i]:

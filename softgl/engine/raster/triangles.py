@@ -304,9 +304,9 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 FR.shade_smooth_span(y, xl, n, zs, zx, qs, qx, affine, inv_q0, cs, cx,
                                      colors32, depth, draw_bufs, fsi)
                 continue
-            for i in range(n):
-                zf = min(1.0, max(0.0, zs + zx * i))
-                zspan[i] = np.uint32(zf * DEPTH_MAX + 0.5)
+            for i in range(n):           # int32 conversions vectorise (see fragment.py)
+                zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
+                zspan[i] = np.uint32(np.int32(zf * DEPTH_MAX + 0.5))
                 mask[i] = 1
             if need_planes:
                 # the span's planes: value at its first pixel, d/dx, d/dy (texture LOD)
