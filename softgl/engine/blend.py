@@ -35,17 +35,23 @@ def to_unorm8(c):
     return np.int32(np.rint(v * np.float32(255.0)))
 
 
+# Numba types integer arithmetic on int32 as int64; the explicit int32 casts below let LLVM
+# keep 8 lanes per AVX2 vector (64-bit lanes have no vector multiply there).
+I32 = np.int32
+
+
 @njit(inline="always", **_JIT)
 def pack_rgba8(r, g, b, a):
-    """Four unorm8 values as the little-endian uint32 of one RGBA8 pixel."""
-    return (r & 0xFF) | ((g & 0xFF) << 8) | ((b & 0xFF) << 16) | ((a & 0xFF) << 24)
+    """Four unorm8 values as the little-endian uint32 (here int32) of one RGBA8 pixel."""
+    return I32(I32(I32(r & 0xFF) | I32(I32(g & 0xFF) << 8))
+               | I32(I32(I32(b & 0xFF) << 16) | I32(I32(a & 0xFF) << 24)))
 
 
 @njit(inline="always", **_JIT)
 def mul_unorm8(x, y):
     """x y / 255 for 8-bit x, y, llvmpipe's rounding: t + (t >> 8) + 128, shifted by 8."""
-    t = np.int32(x) * np.int32(y)
-    return (t + (t >> 8) + 128) >> 8
+    t = I32(I32(x) * I32(y))
+    return I32(I32(I32(t + I32(t >> 8)) + 128) >> 8)
 
 
 @njit(inline="always", **_JIT)
@@ -180,14 +186,17 @@ def blend_over(row32, x0, n, rgba, mask, force_alpha):
     loop (32-bit lanes throughout)."""
     run = row32[x0:x0 + n]
     for i in range(n):
-        d = np.int32(run[i])
+        d = I32(run[i])
         sa = to_unorm8(rgba[3, i])
-        fd = 255 - sa
-        r = min(255, mul_unorm8(to_unorm8(rgba[0, i]), sa) + mul_unorm8(d & 0xFF, fd))
-        g = min(255, mul_unorm8(to_unorm8(rgba[1, i]), sa) + mul_unorm8((d >> 8) & 0xFF, fd))
-        b = min(255, mul_unorm8(to_unorm8(rgba[2, i]), sa) + mul_unorm8((d >> 16) & 0xFF, fd))
-        a = min(255, mul_unorm8(sa, sa) + mul_unorm8((d >> 24) & 0xFF, fd))
-        p = np.uint32(pack_rgba8(r, g, b, 255 if force_alpha else a))
+        fd = I32(255 - sa)
+        r = min(I32(255), I32(mul_unorm8(to_unorm8(rgba[0, i]), sa)
+                              + mul_unorm8(I32(d & 0xFF), fd)))
+        g = min(I32(255), I32(mul_unorm8(to_unorm8(rgba[1, i]), sa)
+                              + mul_unorm8(I32(I32(d >> 8) & 0xFF), fd)))
+        b = min(I32(255), I32(mul_unorm8(to_unorm8(rgba[2, i]), sa)
+                              + mul_unorm8(I32(I32(d >> 16) & 0xFF), fd)))
+        a = min(I32(255), I32(mul_unorm8(sa, sa) + mul_unorm8(I32(I32(d >> 24) & 0xFF), fd)))
+        p = np.uint32(pack_rgba8(r, g, b, I32(255) if force_alpha else a))
         run[i] = p if mask[i] != 0 else np.uint32(d)
 
 

@@ -18,6 +18,8 @@ images agree whatever the hint.
 """
 import math
 
+import numpy as np
+
 from numba import njit
 
 from softgl.engine import fragment_state as F
@@ -45,12 +47,23 @@ def apply_fog(n, rgba, fogcoord, fsi, fsf):
     mode = fsi[F.FOG_MODE]
     density, start, end = fsf[F.FOG_DENSITY], fsf[F.FOG_START], fsf[F.FOG_END]
     fr, fg, fb = fsf[F.FOG_COLOR], fsf[F.FOG_COLOR + 1], fsf[F.FOG_COLOR + 2]
-    if mode == 0:        # linear: one loop per mode, without calls, so that it vectorises
+    one = np.float32(1.0)
+    zero = np.float32(0.0)
+    if mode == 0:
+        # linear fog as Mesa evaluates it, one multiply-add per fragment in float32, in a
+        # loop without calls or int64 values, which LLVM vectorises
+        if end == start:
+            scale, bias, sign = one, -end, one         # f = c - end (see the docstring)
+        else:
+            scale = np.float32(one / (end - start))
+            bias, sign = np.float32(end * scale), np.float32(-1.0)
         for i in range(n):
-            f = fog_factor(0, abs(fogcoord[i]), density, start, end)
-            rgba[0, i] = f * rgba[0, i] + (1.0 - f) * fr
-            rgba[1, i] = f * rgba[1, i] + (1.0 - f) * fg
-            rgba[2, i] = f * rgba[2, i] + (1.0 - f) * fb
+            f = abs(fogcoord[i]) * (sign * scale) + bias
+            f = min(one, max(zero, f))
+            g = one - f
+            rgba[0, i] = f * rgba[0, i] + g * fr
+            rgba[1, i] = f * rgba[1, i] + g * fg
+            rgba[2, i] = f * rgba[2, i] + g * fb
         return
     for i in range(n):
         f = fog_factor(mode, abs(fogcoord[i]), density, start, end)

@@ -45,35 +45,49 @@ def snap(v):
     return np.int64(np.floor(v * SUBPIXEL + 0.5))
 
 
+@njit(inline="always", **_JIT)
+def _band_range(win, prims, t, band_height, nbands, xlo, ylo, xhi, yhi):
+    """The bands (first, last) that primitive t's bounding box overlaps; first > last when
+    it misses the window (or the scissor box) or has a NaN coordinate."""
+    y0 = np.inf
+    y1 = -np.inf
+    x0 = np.inf
+    x1 = -np.inf
+    for e in range(prims.shape[1]):
+        v = prims[t, e]
+        y0 = min(y0, win[v, 1])
+        y1 = max(y1, win[v, 1])
+        x0 = min(x0, win[v, 0])
+        x1 = max(x1, win[v, 0])
+    r0 = max(np.int64(np.floor(y0 - 0.5)), ylo) if y0 == y0 else 1
+    r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1) if y1 == y1 else 0
+    if r1 < r0 or x1 < xlo or x0 > xhi or not (x0 == x0 and x1 == x1):
+        return 1, 0
+    return r0 // band_height, min(r1 // band_height, nbands - 1)
+
+
 @njit(**_JIT)
 def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi):
     """Assign primitives to the bands of rows their bounding boxes overlap, in order.
 
     Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]]."""
     P = prims.shape[0]
-    nv = prims.shape[1]
+    if nbands == 1:                 # one band (one thread): the survivors, in one pass
+        ids = np.empty(P, np.int32)
+        m = 0
+        for t in range(P):
+            first, last = _band_range(win, prims, t, band_height, 1, xlo, ylo, xhi, yhi)
+            if first <= last:
+                ids[m] = t
+                m += 1
+        offsets = np.zeros(2, np.int64)
+        offsets[1] = m
+        return offsets, ids[:m]
     first = np.empty(P, np.int64)
     last = np.empty(P, np.int64)
     counts = np.zeros(nbands + 1, np.int64)
     for t in range(P):
-        y0 = np.inf
-        y1 = -np.inf
-        x0 = np.inf
-        x1 = -np.inf
-        for e in range(nv):
-            v = prims[t, e]
-            y0 = min(y0, win[v, 1])
-            y1 = max(y1, win[v, 1])
-            x0 = min(x0, win[v, 0])
-            x1 = max(x1, win[v, 0])
-        r0 = max(np.int64(np.floor(y0 - 0.5)), ylo) if y0 == y0 else 1
-        r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1) if y1 == y1 else 0
-        if r1 < r0 or x1 < xlo or x0 > xhi or not (x0 == x0 and x1 == x1):
-            first[t] = 1
-            last[t] = 0
-            continue
-        first[t] = r0 // band_height
-        last[t] = min(r1 // band_height, nbands - 1)
+        first[t], last[t] = _band_range(win, prims, t, band_height, nbands, xlo, ylo, xhi, yhi)
         for bnd in range(first[t], last[t] + 1):
             counts[bnd + 1] += 1
     offsets = np.cumsum(counts)
@@ -179,6 +193,14 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
         rb = min(row1 - 1, (ymax - HALF) // SUBPIXEL)
         if rb < ra:
             continue
+        # no pixel centre in the bounding box: nothing to set up (most tiny triangles)
+        xmin = X[0]
+        xmax = X[0]
+        for e in range(1, NV):
+            xmin = min(xmin, X[e])
+            xmax = max(xmax, X[e])
+        if min(xhi, (xmax - HALF) // SUBPIXEL) < max(xlo, -((HALF - xmin) // SUBPIXEL)):
+            continue
         # edge functions E = A X + B Y + C, positive inside.  A centre on the edge (E = 0)
         # counts for a left or bottom edge (bias 0), not for a right or top one (bias 1).
         # For row y the condition E(256 x + 128, Yc) >= bias is x >= / <= floor(N / d)
@@ -210,60 +232,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             sq, sr = _floor_div(B * SUBPIXEL, d)
             esq[e] = sq
             esr[e] = sr
-        # attribute planes, relative to vertex 0
-        i0, i1, i2 = vi[0], vi[1], vi[2]
-        fx0 = X[0] / SUBPIXEL
-        fy0 = Y[0] / SUBPIXEL
-        dx1 = (X[1] - X[0]) / SUBPIXEL
-        dy1 = (Y[1] - Y[0]) / SUBPIXEL
-        dx2 = (X[2] - X[0]) / SUBPIXEL
-        dy2 = (Y[2] - Y[0]) / SUBPIXEL
-        det = dx1 * dy2 - dx2 * dy1
-        if det == 0.0:                           # a quad whose first three are collinear
-            i2 = vi[3]
-            dx2 = (X[3] - X[0]) / SUBPIXEL
-            dy2 = (Y[3] - Y[0]) / SUBPIXEL
-            det = dx1 * dy2 - dx2 * dy1
-        inv_det = 1.0 / det
-        z0 = win[i0, 2]
-        zx, zy = _plane(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_det)
-        if offset_factor != 0.0 or offset_units != 0.0:
-            z0 += offset_factor * max(abs(zx), abs(zy)) + offset_units * DEPTH_UNIT
-        q0, q1, q2 = win[i0, 3], win[i1, 3], win[i2, 3]
-        qx, qy = _plane(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
-        affine = q0 == q1 and q0 == q2                 # 1/w constant (orthographic)
-        inv_q0 = 1.0 / q0 if q0 != 0.0 else 0.0
-        flags = tflags[t]
-        use_back = (flags & BACK_FACING) != 0
-        is_polygon = (flags & NOT_POLYGON) == 0
-        # constant colour: flat shading, or all three vertices alike
-        pv = tprov[t]
-        const = True
-        for c in range(4):
-            if (flags & FLAT) != 0:
-                const_rgba[c] = back[pv, c] if (use_back and c < nb) else var[pv, c]
-            else:
-                if use_back and c < nb:
-                    a0, a1, a2 = back[i0, c], back[i1, c], back[i2, c]
-                else:
-                    a0, a1, a2 = var[i0, c], var[i1, c], var[i2, c]
-                if a0 != a1 or a0 != a2:
-                    const = False
-                const_rgba[c] = a0
-        for k in range(K):
-            if const and k < 4:
-                continue
-            if k < nb and use_back:
-                a0, a1, a2 = back[i0, k], back[i1, k], back[i2, k]
-            else:
-                a0, a1, a2 = var[i0, k], var[i1, k], var[i2, k]
-            p0 = a0 * q0
-            pbase[k] = p0
-            pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
-        only_depth = K == 4 and FR.constant_path(fsi, is_polygon)   # a fused span will do
-        fast = const and only_depth
-        smooth_fast = only_depth and not const
-        packed = FR.pack_constant(const_rgba, fsi)
+        ready = False
         for y in range(ra, rb + 1):
             xl = xlo
             xr = xhi
@@ -288,6 +257,63 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                         er[e] -= ed[e]
             if empty or xr < xl:
                 continue
+            if not ready:
+                # the attribute planes, set up at the first span (many triangles have none)
+                ready = True
+                # attribute planes, relative to vertex 0
+                i0, i1, i2 = vi[0], vi[1], vi[2]
+                fx0 = X[0] / SUBPIXEL
+                fy0 = Y[0] / SUBPIXEL
+                dx1 = (X[1] - X[0]) / SUBPIXEL
+                dy1 = (Y[1] - Y[0]) / SUBPIXEL
+                dx2 = (X[2] - X[0]) / SUBPIXEL
+                dy2 = (Y[2] - Y[0]) / SUBPIXEL
+                det = dx1 * dy2 - dx2 * dy1
+                if det == 0.0:                           # a quad whose first three are collinear
+                    i2 = vi[3]
+                    dx2 = (X[3] - X[0]) / SUBPIXEL
+                    dy2 = (Y[3] - Y[0]) / SUBPIXEL
+                    det = dx1 * dy2 - dx2 * dy1
+                inv_det = 1.0 / det
+                z0 = win[i0, 2]
+                zx, zy = _plane(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_det)
+                if offset_factor != 0.0 or offset_units != 0.0:
+                    z0 += offset_factor * max(abs(zx), abs(zy)) + offset_units * DEPTH_UNIT
+                q0, q1, q2 = win[i0, 3], win[i1, 3], win[i2, 3]
+                qx, qy = _plane(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
+                affine = q0 == q1 and q0 == q2                 # 1/w constant (orthographic)
+                inv_q0 = 1.0 / q0 if q0 != 0.0 else 0.0
+                flags = tflags[t]
+                use_back = (flags & BACK_FACING) != 0
+                is_polygon = (flags & NOT_POLYGON) == 0
+                # constant colour: flat shading, or all three vertices alike
+                pv = tprov[t]
+                const = True
+                for c in range(4):
+                    if (flags & FLAT) != 0:
+                        const_rgba[c] = back[pv, c] if (use_back and c < nb) else var[pv, c]
+                    else:
+                        if use_back and c < nb:
+                            a0, a1, a2 = back[i0, c], back[i1, c], back[i2, c]
+                        else:
+                            a0, a1, a2 = var[i0, c], var[i1, c], var[i2, c]
+                        if a0 != a1 or a0 != a2:
+                            const = False
+                        const_rgba[c] = a0
+                for k in range(K):
+                    if const and k < 4:
+                        continue
+                    if k < nb and use_back:
+                        a0, a1, a2 = back[i0, k], back[i1, k], back[i2, k]
+                    else:
+                        a0, a1, a2 = var[i0, k], var[i1, k], var[i2, k]
+                    p0 = a0 * q0
+                    pbase[k] = p0
+                    pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
+                only_depth = K == 4 and FR.constant_path(fsi, is_polygon)   # a fused span will do
+                fast = const and only_depth
+                smooth_fast = only_depth and not const
+                packed = FR.pack_constant(const_rgba, fsi)
             n = xr - xl + 1
             # values at the centre of the span's first pixel
             ex = xl + 0.5 - fx0
