@@ -42,6 +42,7 @@ from numba import njit, prange
 from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
 from softgl.engine import inspector as INS
+from softgl.engine.raster import triangles as RT
 from softgl.engine.framebuffer import DEPTH_MAX
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
@@ -535,19 +536,11 @@ def triangle_rows(win, tris, H):
     return first, last
 
 
-@njit(inline="always", **_JIT)
-def _plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det):
-    d1 = f1 - f0
-    d2 = f2 - f0
-    return (d1 * dy2 - d2 * dy1) * inv_det, (d2 * dx1 - d1 * dx2) * inv_det
-
-
 @njit(**_JIT)
 def smooth_triangle_band(band, offsets, ids, win, var, back, tris, tflags, tprov,
                          offset_factor, offset_units, colors, colors32, depth, stencil,
                          draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params):
     K = var.shape[1]
-    nb = back.shape[1]
     H = colors32.shape[1]
     W = colors32.shape[2]
     row0 = max(band * BAND_HEIGHT, fsi[F.SCISSOR_Y0], 0)
@@ -602,35 +595,18 @@ def smooth_triangle_band(band, offsets, ids, win, var, back, tris, tflags, tprov
         dx2, dy2 = x2 - x0, y2 - y0
         inv_det = 1.0 / (dx1 * dy2 - dx2 * dy1)
         z0 = win[i0, 2]
-        zx, zy = _plane(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_det)
+        zx, zy = RT.plane_gradient(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2,
+                                   inv_det)
         if offset_factor != 0.0 or offset_units != 0.0:
             z0 += offset_factor * max(abs(zx), abs(zy)) + offset_units * DEPTH_UNIT
         q0, q1, q2 = win[i0, 3], win[i1, 3], win[i2, 3]
-        qx, qy = _plane(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
+        qx, qy = RT.plane_gradient(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
         flags = tflags[t]
         use_back = (flags & 1) != 0
         flat = (flags & 2) != 0
-        for k in range(K):
-            if k < nb and use_back:
-                a0, a1, a2 = back[i0, k], back[i1, k], back[i2, k]
-            else:
-                a0, a1, a2 = var[i0, k], var[i1, k], var[i2, k]
-            p0 = a0 * q0
-            pbase[k] = p0
-            pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
-        pv = tprov[t]
-        const = True
-        for c in range(4):
-            if flat:
-                const_rgba[c] = back[pv, c] if (use_back and c < nb) else var[pv, c]
-            else:
-                if use_back and c < nb:
-                    a0, a1, a2 = back[i0, c], back[i1, c], back[i2, c]
-                else:
-                    a0, a1, a2 = var[i0, c], var[i1, c], var[i2, c]
-                if a0 != a1 or a0 != a2:
-                    const = False
-                const_rgba[c] = a0
+        RT.attribute_planes(var, back, i0, i1, i2, q0, q1, q2, dx1, dy1, dx2, dy2, inv_det,
+                            use_back, 0, pbase, pgrad)
+        const = RT.primitive_color(var, back, i0, i1, i2, tprov[t], flat, use_back, const_rgba)
         for y in range(ra, rb + 1):
             xmin, xmax = _slab_xrange(cx, cy, 3, float(y), float(y + 1))
             if not (xmin <= xmax):

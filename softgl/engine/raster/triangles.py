@@ -101,11 +101,48 @@ def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi):
 
 
 @njit(inline="always", **_JIT)
-def _plane(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det):
+def plane_gradient(f0, f1, f2, dx1, dy1, dx2, dy2, inv_det):
     """Gradient (d/dx, d/dy) of the linear function through three values."""
     d1 = f1 - f0
     d2 = f2 - f0
     return (d1 * dy2 - d2 * dy1) * inv_det, (d2 * dx1 - d1 * dx2) * inv_det
+
+
+@njit(inline="always", **_JIT)
+def primitive_color(var, back, i0, i1, i2, pv, flat, use_back, const_rgba):
+    """Fill const_rgba with the primitive's colour if it is one colour everywhere (flat
+    shading: the provoking vertex pv's; smooth: when the three vertices agree) and say
+    whether it is; use_back takes the back colours (two-sided lighting)."""
+    nb = back.shape[1]
+    const = True
+    for c in range(4):
+        if flat:
+            const_rgba[c] = back[pv, c] if (use_back and c < nb) else var[pv, c]
+        else:
+            if use_back and c < nb:
+                a0, a1, a2 = back[i0, c], back[i1, c], back[i2, c]
+            else:
+                a0, a1, a2 = var[i0, c], var[i1, c], var[i2, c]
+            if a0 != a1 or a0 != a2:
+                const = False
+            const_rgba[c] = a0
+    return const
+
+
+@njit(inline="always", **_JIT)
+def attribute_planes(var, back, i0, i1, i2, q0, q1, q2, dx1, dy1, dx2, dy2, inv_det,
+                     use_back, first, pbase, pgrad):
+    """Planes of a/w for the varyings k >= first: value at vertex i0 and gradient."""
+    nb = back.shape[1]
+    for k in range(first, var.shape[1]):
+        if k < nb and use_back:
+            a0, a1, a2 = back[i0, k], back[i1, k], back[i2, k]
+        else:
+            a0, a1, a2 = var[i0, k], var[i1, k], var[i2, k]
+        p0 = a0 * q0
+        pbase[k] = p0
+        pgrad[k, 0], pgrad[k, 1] = plane_gradient(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2,
+                                                  inv_det)
 
 
 @njit(inline="always", **_JIT)
@@ -159,7 +196,6 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     ed = np.empty(4, np.int64)
     esq = np.empty(4, np.int64)
     esr = np.empty(4, np.int64)
-    nb = back.shape[1]
     need_planes = fsi[F.TEXTURE_UNITS_ON] != 0 or fsi[F.BUMP_MAP] != 0
     watching = INS.watching_rows(fsi, row0, row1)       # the inspector's pixel is here
     for j in range(offsets[band], offsets[band + 1]):
@@ -276,40 +312,23 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                     det = dx1 * dy2 - dx2 * dy1
                 inv_det = 1.0 / det
                 z0 = win[i0, 2]
-                zx, zy = _plane(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_det)
+                zx, zy = plane_gradient(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2,
+                                        inv_det)
                 if offset_factor != 0.0 or offset_units != 0.0:
                     z0 += offset_factor * max(abs(zx), abs(zy)) + offset_units * DEPTH_UNIT
                 q0, q1, q2 = win[i0, 3], win[i1, 3], win[i2, 3]
-                qx, qy = _plane(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
+                qx, qy = plane_gradient(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
                 affine = q0 == q1 and q0 == q2                 # 1/w constant (orthographic)
                 inv_q0 = 1.0 / q0 if q0 != 0.0 else 0.0
                 flags = tflags[t]
                 use_back = (flags & BACK_FACING) != 0
                 is_polygon = (flags & NOT_POLYGON) == 0
                 # constant colour: flat shading, or all three vertices alike
-                pv = tprov[t]
-                const = True
-                for c in range(4):
-                    if (flags & FLAT) != 0:
-                        const_rgba[c] = back[pv, c] if (use_back and c < nb) else var[pv, c]
-                    else:
-                        if use_back and c < nb:
-                            a0, a1, a2 = back[i0, c], back[i1, c], back[i2, c]
-                        else:
-                            a0, a1, a2 = var[i0, c], var[i1, c], var[i2, c]
-                        if a0 != a1 or a0 != a2:
-                            const = False
-                        const_rgba[c] = a0
-                for k in range(K):
-                    if const and k < 4:
-                        continue
-                    if k < nb and use_back:
-                        a0, a1, a2 = back[i0, k], back[i1, k], back[i2, k]
-                    else:
-                        a0, a1, a2 = var[i0, k], var[i1, k], var[i2, k]
-                    p0 = a0 * q0
-                    pbase[k] = p0
-                    pgrad[k, 0], pgrad[k, 1] = _plane(p0, a1 * q1, a2 * q2, dx1, dy1, dx2, dy2, inv_det)
+                const = primitive_color(var, back, i0, i1, i2, tprov[t], (flags & FLAT) != 0,
+                                        use_back, const_rgba)
+                # (a constant colour needs no planes)
+                attribute_planes(var, back, i0, i1, i2, q0, q1, q2, dx1, dy1, dx2, dy2, inv_det,
+                                 use_back, 4 if const else 0, pbase, pgrad)
                 only_depth = K == 4 and FR.constant_path(fsi, is_polygon)   # a fused span will do
                 fast = const and only_depth
                 smooth_fast = only_depth and not const
