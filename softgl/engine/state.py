@@ -16,8 +16,9 @@ MAX_LIGHTS = 8
 # softgl's own capability (an enum value no Khronos header uses): per-fragment Phong
 # shading, engine/phong.py
 SOFTGL_PHONG_SHADING = 0x1F5A0
-MAX_CLIP_PLANES = 6
-MAX_TEXTURE_UNITS = 4
+# Implementation limits: llvmpipe's values where GL leaves them open (queried on Mesa)
+MAX_CLIP_PLANES = 8
+MAX_TEXTURE_UNITS = 8
 MAX_MODELVIEW_STACK_DEPTH = 32
 MAX_PROJECTION_STACK_DEPTH = 4          # spec minimum 2; Mesa has 32, GLU needs few
 MAX_TEXTURE_STACK_DEPTH = 10
@@ -30,8 +31,9 @@ MAX_VIEWPORT_DIMS = (16384, 16384)
 MAX_TEXTURE_SIZE = 8192
 MAX_3D_TEXTURE_SIZE = 2048
 MAX_CUBE_MAP_TEXTURE_SIZE = 8192
-MAX_PIXEL_MAP_TABLE = 65536
-MAX_TEXTURE_LOD_BIAS = 14.0
+MAX_PIXEL_MAP_TABLE = 256
+MAX_TEXTURE_LOD_BIAS = 16.0
+MAX_ELEMENTS = 3000                     # the glDrawRangeElements hints
 MAX_TEXTURE_MAX_ANISOTROPY = 16.0
 SUBPIXEL_BITS = 8
 POINT_SIZE_RANGE = (1.0, 255.0)

@@ -48,12 +48,11 @@ def _snap(v):
 
 
 @njit(**_JIT)
-def segment_parallelogram(x1, y1, x2, y2, width):
-    """Corners (x[4], y[4]) in 1/256 pixel units of the y-down frame with pixel centres at
-    integer coordinates, the major axis (0 x, 1 y) and whether the endpoints were swapped.
-    Returns ok=False for a zero-length segment."""
-    x = np.zeros(4, np.int64)
-    y = np.zeros(4, np.int64)
+def segment_parallelogram(x1, y1, x2, y2, width, x, y):
+    """Corners x[4], y[4] (written into the given int64 arrays) in 1/256 pixel units of the
+    y-down frame with pixel centres at integer coordinates; returns them, the major axis
+    (0 x, 1 y) and whether the endpoints were swapped.  ok=False for a zero-length
+    segment."""
     dx = x1 - x2
     dy = y1 - y2
     if dx * dx + dy * dy == F32(0.0):
@@ -185,6 +184,8 @@ def line_quads(win, var, segs, width, fb_height, flat, prov):
     out_win = np.zeros((4 * L, 4), np.float64)
     out_var = np.zeros((4 * L, K), np.float32)
     quads = np.zeros((L, 4), np.int32)
+    cx = np.zeros(4, np.int64)          # one segment's corners (no allocation per segment)
+    cy = np.zeros(4, np.int64)
     n = 0
     w32 = F32(width)
     H = F32(fb_height)
@@ -194,7 +195,7 @@ def line_quads(win, var, segs, width, fb_height, flat, prov):
         ay, by = H - F32(win[a, 1]), H - F32(win[b, 1])      # y-down frame
         if not (np.isfinite(ax) and np.isfinite(ay) and np.isfinite(bx) and np.isfinite(by)):
             continue
-        qx, qy, major, swapped, ok = segment_parallelogram(ax, ay, bx, by, w32)
+        qx, qy, major, swapped, ok = segment_parallelogram(ax, ay, bx, by, w32, cx, cy)
         if not ok:
             continue
         # attributes as functions of the major coordinate through the two endpoints
