@@ -194,6 +194,67 @@ def line_coverage(pu, pv, length, half):
 
 
 @njit(inline="always", **_JIT)
+def line_fragment(U0, V0, ux, vx, i, length, inv_length, half, za, zb):
+    """Pixel i of a smooth line's span whose first pixel centre is at (U0, V0) in the line's
+    frame: its coverage, its parameter t along the segment (0..1) and its 24-bit depth."""
+    U = U0 + ux * i
+    c = line_coverage(U, V0 + vx * i, length, half)
+    t = min(1.0, max(0.0, U * inv_length))
+    zf = min(1.0, max(0.0, za + t * (zb - za)))
+    return c, t, np.uint32(np.int32(zf * DEPTH_MAX + 0.5))
+
+
+@njit(inline="always", **_JIT)
+def _line_color(t, const, cc, ca, cd, qa, dq):
+    """The colour at parameter t along the segment: constant cc, or (ca + t cd) / (qa + t dq)
+    per channel (a/w over 1/w); selects, not branches, so that the caller vectorises."""
+    inv_w = 1.0 / (qa + t * dq)
+    return (cc[0] if const else np.float32((ca[0] + t * cd[0]) * inv_w),
+            cc[1] if const else np.float32((ca[1] + t * cd[1]) * inv_w),
+            cc[2] if const else np.float32((ca[2] + t * cd[2]) * inv_w),
+            cc[3] if const else np.float32((ca[3] + t * cd[3]) * inv_w))
+
+
+@njit(**_JIT)
+def fused_line_span(crow, drow, x0, n, U0, V0, ux, vx, length, inv_length, half, za, zb,
+                    const, const_rgba, pa, pd, qa, dq, over, test, dwrite, force_alpha):
+    """A smooth line's span when fragment.coverage_path holds: coverage, colour and the
+    fragment stages in one loop over the pixels (the values shade_span would get).
+    Written for LLVM's vectoriser: arrays are indexed in the loop body only (not in inlined
+    helpers), from 0 (no negative-index wrap-around), the colour planes read into tuples
+    first; the depth-tested loop is separate so that the usual untested one touches no
+    depth buffer."""
+    # the loop runs over whole vectors of 8 pixels where the row has room (the pixels past
+    # n are rewritten unchanged): LLVM's vector loop needs 8, shorter spans would take the
+    # scalar remainder loop at about four times the cost per pixel
+    nv = (n + 7) & ~7
+    if x0 + nv > crow.shape[0]:
+        nv = n
+    crun = crow[x0:x0 + nv]
+    drun = drow[x0:x0 + nv]
+    cc = (const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3])
+    ca = (pa[0], pa[1], pa[2], pa[3])
+    cd = (pd[0], pd[1], pd[2], pd[3])
+    if test:
+        for i in range(nv):
+            c, t, z = line_fragment(U0, V0, ux, vx, np.float64(np.int32(i)), length,
+                                    inv_length, half, za, zb)
+            r, g, b, a = _line_color(t, const, cc, ca, cd, qa, dq)
+            zbuf = drun[i]
+            live = (c > 0.0) & (i < n) & (z < zbuf)
+            drun[i] = z if live & dwrite else zbuf
+            crun[i] = FR.fused_fragment(crun[i], r, g, b, a * np.float32(c), live, over,
+                                        force_alpha)
+    else:
+        for i in range(nv):
+            c, t, z = line_fragment(U0, V0, ux, vx, np.float64(np.int32(i)), length,
+                                    inv_length, half, za, zb)
+            r, g, b, a = _line_color(t, const, cc, ca, cd, qa, dq)
+            crun[i] = FR.fused_fragment(crun[i], r, g, b, a * np.float32(c),
+                                        (c > 0.0) & (i < n), over, force_alpha)
+
+
+@njit(inline="always", **_JIT)
 def _slab_xrange(cx, cy, n, y0, y1):
     """x extent of a convex polygon (n corners) inside the slab y0 <= y <= y1."""
     xmin = np.inf
@@ -279,15 +340,23 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
     rgba = np.empty((4, W), np.float32)
     vspan = np.empty((K, W), np.float32)
     tvals = np.empty(W, np.float64)
+    wvals = np.empty(W, np.float64)
     mask = np.empty(W, np.uint8)
     cov = np.empty(W, np.float32)
     planes = np.zeros((K + 1, 3), np.float64)
     const_rgba = np.zeros(4, np.float32)
     cx = np.empty(4)
     cy = np.empty(4)
+    ca = np.empty(4)               # colour planes along the segment (fused spans)
+    cd = np.empty(4)
     half = 0.5 * width
     reach = half + 0.5                  # pixels with centres this far across get coverage
     watching = INS.watching_rows(fsi, row0, row1)
+    fused = K == 4 and FR.coverage_path(fsi, draw_bufs.shape[0])
+    over = fsi[F.SIMPLE_WRITE] == 0
+    test = fsi[F.DEPTH_TEST] != 0
+    dwrite = fsi[F.DEPTH_WRITE] != 0
+    force_alpha = fsi[F.ALPHA_BITS] == 0
     for j in range(offsets[band], offsets[band + 1]):
         s = ids[j]
         if watching:
@@ -299,6 +368,7 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
         length = math.sqrt(dx * dx + dy * dy)
         if not (length > 0.0 and length < 1e30):
             continue
+        inv_length = 1.0 / length
         ux, uy = dx / length, dy / length
         vx, vy = -uy, ux
         # the rectangle widened and lengthened by half a pixel: where coverage is > 0
@@ -334,6 +404,9 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
             planes[k, 2] = pd * gy
         planes[K, 1] = (qb - qa) * gx
         planes[K, 2] = (qb - qa) * gy
+        for c in range(4):
+            ca[c] = var[a, c] * qa
+            cd[c] = var[b, c] * qb - ca[c]
         for y in range(ra, rb + 1):
             xmin, xmax = _slab_xrange(cx, cy, 4, float(y), float(y + 1))
             if not (xmin <= xmax):
@@ -346,17 +419,21 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
             # u along and v across the line at the centre of the span's first pixel
             U0 = ux * (xl + 0.5 - ax) + uy * (y + 0.5 - ay)
             V0 = vx * (xl + 0.5 - ax) + vy * (y + 0.5 - ay)
+            if fused:
+                fused_line_span(colors32[draw_bufs[0], y], depth[y], xl, n, U0, V0, ux, vx,
+                                length, inv_length, half, za, zb, const, const_rgba, ca, cd,
+                                qa, qb - qa, over, test, dwrite, force_alpha)
+                continue
             live = 0
             for i in range(n):
-                U = U0 + ux * i
-                c = line_coverage(U, V0 + vx * i, length, half)
+                c, t, z = line_fragment(U0, V0, ux, vx, i, length, inv_length, half, za,
+                                         zb)
                 cov[i] = c
                 mask[i] = 1 if c > 0.0 else 0
                 live += mask[i]
-                t = min(1.0, max(0.0, U / length))
                 tvals[i] = t
-                zf = min(1.0, max(0.0, za + t * (zb - za)))
-                zspan[i] = np.uint32(zf * DEPTH_MAX + 0.5)
+                wvals[i] = 1.0 / (qa + t * (qb - qa))
+                zspan[i] = z
             if live == 0:
                 continue
             t0 = U0 / length
@@ -371,12 +448,10 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
                 pd = var[b, k] * qb - pa
                 if k < 4:
                     for i in range(n):
-                        t = tvals[i]
-                        rgba[k, i] = (pa + t * pd) / (qa + t * (qb - qa))
+                        rgba[k, i] = (pa + tvals[i] * pd) * wvals[i]
                 else:
                     for i in range(n):
-                        t = tvals[i]
-                        vspan[k, i] = (pa + t * pd) / (qa + t * (qb - qa))
+                        vspan[k, i] = (pa + tvals[i] * pd) * wvals[i]
             FR.shade_span(y, xl, n, zspan, rgba, vspan, planes, mask, cov, True, const,
                           const_rgba, False, colors, colors32, depth, stencil, draw_bufs,
                           fsi, fsf, stipple, tex_images, tex_desc, tex_params)

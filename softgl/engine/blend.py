@@ -168,35 +168,44 @@ def write_constant(row32, x0, n, packed, mask):
 def blend_logic_write(row, row32, x0, n, rgba, mask, fsi, fsf):
     """Blend or logic op against the buffer row (row: (W, 4) uint8, row32: the same pixels
     as uint32), then masked write."""
-    if (fsi[F.BLEND] != 0 and fsi[F.LOGIC_OP] == 0 and fsi[F.COLOR_WRITE_MASK] == 15
-            and fsi[F.BLEND_SRC_RGB] == _SRC_ALPHA and fsi[F.BLEND_SRC_A] == _SRC_ALPHA
-            and fsi[F.BLEND_DST_RGB] == _ONE_MINUS_SRC_ALPHA
-            and fsi[F.BLEND_DST_A] == _ONE_MINUS_SRC_ALPHA
-            and fsi[F.BLEND_EQ_RGB] == _FUNC_ADD and fsi[F.BLEND_EQ_A] == _FUNC_ADD):
+    if is_over_blend(fsi):
         blend_over(row32, x0, n, rgba, mask, fsi[F.ALPHA_BITS] == 0)
     else:
         blend_logic_write_general(row, x0, n, rgba, mask, fsi, fsf)
 
 
+@njit(inline="always", **_JIT)
+def is_over_blend(fsi):
+    """True for the usual transparency setting: glBlendFunc(GL_SRC_ALPHA,
+    GL_ONE_MINUS_SRC_ALPHA) with GL_FUNC_ADD, no logic op, all channels written."""
+    return (fsi[F.BLEND] != 0 and fsi[F.LOGIC_OP] == 0 and fsi[F.COLOR_WRITE_MASK] == 15
+            and fsi[F.BLEND_SRC_RGB] == _SRC_ALPHA and fsi[F.BLEND_SRC_A] == _SRC_ALPHA
+            and fsi[F.BLEND_DST_RGB] == _ONE_MINUS_SRC_ALPHA
+            and fsi[F.BLEND_DST_A] == _ONE_MINUS_SRC_ALPHA
+            and fsi[F.BLEND_EQ_RGB] == _FUNC_ADD and fsi[F.BLEND_EQ_A] == _FUNC_ADD)
+
+
+@njit(inline="always", **_JIT)
+def over_pixel(d, r, g, b, sa, force_alpha):
+    """One pixel of the over-blend (is_over_blend): the packed destination d and the unorm8
+    source colour r, g, b, sa -> the packed result, in blend_logic_write_general's integer
+    arithmetic without branches (32-bit lanes throughout)."""
+    fd = I32(255 - sa)
+    r = min(I32(255), I32(mul_unorm8(r, sa) + mul_unorm8(I32(d & 0xFF), fd)))
+    g = min(I32(255), I32(mul_unorm8(g, sa) + mul_unorm8(I32(I32(d >> 8) & 0xFF), fd)))
+    b = min(I32(255), I32(mul_unorm8(b, sa) + mul_unorm8(I32(I32(d >> 16) & 0xFF), fd)))
+    a = min(I32(255), I32(mul_unorm8(sa, sa) + mul_unorm8(I32(I32(d >> 24) & 0xFF), fd)))
+    return pack_rgba8(r, g, b, I32(255) if force_alpha else a)
+
+
 @njit(**_JIT)
 def blend_over(row32, x0, n, rgba, mask, force_alpha):
-    """blend_logic_write_general for the usual transparency setting, glBlendFunc(GL_SRC_ALPHA,
-    GL_ONE_MINUS_SRC_ALPHA) with GL_FUNC_ADD, no logic op, all channels written: the same
-    integer arithmetic on the packed pixels, without branches, so that LLVM vectorises the
-    loop (32-bit lanes throughout)."""
+    """blend_logic_write_general for is_over_blend, as a loop that LLVM vectorises."""
     run = row32[x0:x0 + n]
     for i in range(n):
         d = I32(run[i])
-        sa = to_unorm8(rgba[3, i])
-        fd = I32(255 - sa)
-        r = min(I32(255), I32(mul_unorm8(to_unorm8(rgba[0, i]), sa)
-                              + mul_unorm8(I32(d & 0xFF), fd)))
-        g = min(I32(255), I32(mul_unorm8(to_unorm8(rgba[1, i]), sa)
-                              + mul_unorm8(I32(I32(d >> 8) & 0xFF), fd)))
-        b = min(I32(255), I32(mul_unorm8(to_unorm8(rgba[2, i]), sa)
-                              + mul_unorm8(I32(I32(d >> 16) & 0xFF), fd)))
-        a = min(I32(255), I32(mul_unorm8(sa, sa) + mul_unorm8(I32(I32(d >> 24) & 0xFF), fd)))
-        p = np.uint32(pack_rgba8(r, g, b, I32(255) if force_alpha else a))
+        p = np.uint32(over_pixel(d, to_unorm8(rgba[0, i]), to_unorm8(rgba[1, i]),
+                                 to_unorm8(rgba[2, i]), to_unorm8(rgba[3, i]), force_alpha))
         run[i] = p if mask[i] != 0 else np.uint32(d)
 
 

@@ -156,6 +156,35 @@ def constant_path(fsi, is_polygon):
 
 
 @njit(inline="always", **_JIT)
+def coverage_path(fsi, nbuf):
+    """True when an antialiased (coverage-carrying) primitive needs no per-fragment work
+    but the coverage, a GL_LESS depth test and the over-blend or a plain write into one
+    buffer (the rasterizer's loop and fused_fragment then do the whole pipeline)."""
+    return (nbuf == 1 and fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0
+            and fsi[F.FOG] == 0 and fsi[F.PHONG_SLOT] == 0 and fsi[F.SAMPLE_COUNTER] == 0
+            and fsi[F.ALPHA_TEST] == 0 and fsi[F.STENCIL_TEST] == 0
+            and fsi[F.ANY_COLOR_WRITE] != 0
+            and (fsi[F.SIMPLE_WRITE] != 0 or B.is_over_blend(fsi))
+            and (fsi[F.DEPTH_TEST] == 0 or fsi[F.DEPTH_FUNC] == F.FUNC_LESS)
+            and fsi.shape[0] <= F.FSI_SIZE)          # no pixel watched (engine/inspector.py)
+
+
+@njit(inline="always", **_JIT)
+def fused_fragment(d, r, g, b, a, live, over, force_alpha):
+    """shade_span's blend-or-write for one fragment under coverage_path: the packed pixel d
+    and the fragment's float32 colour (alpha already times coverage) -> the new pixel (d
+    itself unless live).  A value function without branches: the caller loads and stores
+    in its own loop, which LLVM then vectorises (it does not through array accesses in
+    inlined functions, nor with conditional stores)."""
+    sa = B.to_unorm8(a)
+    r8, g8, b8 = B.to_unorm8(r), B.to_unorm8(g), B.to_unorm8(b)
+    blended = B.over_pixel(B.I32(d), r8, g8, b8, sa, force_alpha)
+    written = B.pack_rgba8(r8, g8, b8, B.I32(255) if force_alpha else sa)
+    p = blended if over else written
+    return np.uint32(p) if live else d
+
+
+@njit(inline="always", **_JIT)
 def pack_constant(const_rgba, fsi):
     a = 255 if fsi[F.ALPHA_BITS] == 0 else B.to_unorm8(const_rgba[3])
     return B.pack_rgba8(B.to_unorm8(const_rgba[0]), B.to_unorm8(const_rgba[1]),
