@@ -253,6 +253,9 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 ekind[e] = 0
                 eq[e] = B * Yc0 + C - k          # inside while >= 0
                 esq[e] = B * SUBPIXEL
+                er[e] = 0                        # (no remainder: it never carries)
+                esr[e] = 0
+                ed[e] = 1
                 continue
             # N = D + HALF A - k, D = B Yc + C: left bound x >= -floor(-N' ...), see below
             N = B * Yc0 + C + HALF * A - k
@@ -273,24 +276,20 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             xl = xlo
             xr = xhi
             empty = False
+            # (selects rather than branches: which way they go changes from edge to edge
+            # and row to row, and mispredicted branches cost more than the arithmetic)
             for e in range(NV):
                 kind = ekind[e]
-                if kind == 1:
-                    xl = max(xl, -eq[e])
-                elif kind == -1:
-                    xr = min(xr, eq[e])
-                elif eq[e] < 0:
-                    empty = True
-            # step every edge to the next row
+                v = eq[e]
+                xl = max(xl, -v) if kind == 1 else xl
+                xr = min(xr, v) if kind == -1 else xr
+                empty = empty | ((kind == 0) & (v < 0))
+            # step every edge to the next row: quotient and remainder, the carry branch-free
             for e in range(NV):
-                if ekind[e] == 0:
-                    eq[e] += esq[e]
-                else:
-                    eq[e] += esq[e]
-                    er[e] += esr[e]
-                    if er[e] >= ed[e]:
-                        eq[e] += 1
-                        er[e] -= ed[e]
+                r = er[e] + esr[e]
+                carry = r >= ed[e]
+                eq[e] += esq[e] + (1 if carry else 0)
+                er[e] = r - (ed[e] if carry else 0)
             if empty or xr < xl:
                 continue
             if not ready:
