@@ -172,3 +172,50 @@ def test_points_are_squares_of_the_rounded_size(gl, size):
     assert len(xs) == size * size
     first = int(np.floor(20.3 - (size - 1) / 2))
     assert xs.min() == first and xs.max() == first + size - 1
+
+
+def _centres_inside_exactly(tri256):
+    """The pixels a triangle with vertices in 1/256 pixel units (integers) must produce, by
+    the rule of §3.5.1 with GL's tie-break: a centre strictly inside counts; one exactly on
+    an edge counts when the triangle lies to the right of that edge (a left edge) or, for a
+    horizontal edge, above it (a bottom edge) -- so that triangles sharing an edge never
+    both take its centres.  Exact integer arithmetic, pixel by pixel."""
+    (ax, ay), (bx, by), (cx, cy) = tri256
+    if (bx - ax) * (cy - ay) - (cx - ax) * (by - ay) < 0:        # make it counter-clockwise
+        (bx, by), (cx, cy) = (cx, cy), (bx, by)
+    edges = [((ax, ay), (bx, by)), ((bx, by), (cx, cy)), ((cx, cy), (ax, ay))]
+    pixels = set()
+    for y in range(64):
+        for x in range(64):
+            px, py = 256 * x + 128, 256 * y + 128
+            ok = True
+            for (x0, y0), (x1, y1) in edges:
+                side = (x1 - x0) * (py - y0) - (y1 - y0) * (px - x0)   # > 0: interior side
+                if side < 0:
+                    ok = False
+                elif side == 0:
+                    # counter-clockwise: the interior is left of the edge's direction; it
+                    # lies to the right of the edge as a line (a left edge) when the edge
+                    # points down, above a horizontal edge when it points right
+                    ok = ok and (y1 < y0 or (y1 == y0 and x1 > x0))
+            if ok:
+                pixels.add((x, y))
+    return pixels
+
+
+@pytest.mark.parametrize("scale", [1.5, 4.0, 12.0])
+def test_small_and_large_triangles_take_exactly_the_centres_the_rule_gives(gl, scale):
+    """Tiny primitives (a few columns wide) are tested pixel by pixel, larger ones walk
+    their edges (raster/triangles.py); both must give exactly the rule's pixels, ties on
+    edges included (vertices often on pixel centres, so ties happen)."""
+    pixel_ortho(gl)
+    rng = np.random.default_rng(int(scale * 10))
+    for _ in range(40):
+        base = rng.uniform(8, 56, 2)
+        tri = base + rng.uniform(-scale, scale, (3, 2))
+        tri = np.where(rng.random((3, 2)) < 0.4, np.floor(tri) + 0.5, tri)   # ties
+        tri256 = [tuple(int(round(c * 256)) for c in v) for v in tri]
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        draw(gl, gl.GL_TRIANGLES, [(v[0] / 256, v[1] / 256) for v in tri256])
+        ys, xs = np.nonzero(lit(read_rgb(gl)))
+        assert set(zip(xs.tolist(), ys.tolist())) == _centres_inside_exactly(tri256), tri256

@@ -30,6 +30,7 @@ SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 HALF = SUBPIXEL // 2
 BAND_HEIGHT = 16                        # the smallest band; see band_height()
+SMALL_COLUMNS = 8                       # narrower bounding boxes: edge functions per pixel
 DEPTH_UNIT = 1.0 / (1 << 24)            # r of glPolygonOffset: the depth buffer's resolution
 
 # per-primitive flags
@@ -196,6 +197,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     ed = np.empty(4, np.int64)
     esq = np.empty(4, np.int64)
     esr = np.empty(4, np.int64)
+    ecol = np.empty(4, np.int64)            # small primitives: an edge function's step per column
     need_planes = fsi[F.TEXTURE_UNITS_ON] != 0 or fsi[F.BUMP_MAP] != 0
     watching = INS.watching_rows(fsi, row0, row1)       # the inspector's pixel is here
     for j in range(offsets[band], offsets[band + 1]):
@@ -235,13 +237,19 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
         for e in range(1, NV):
             xmin = min(xmin, X[e])
             xmax = max(xmax, X[e])
-        if min(xhi, (xmax - HALF) // SUBPIXEL) < max(xlo, -((HALF - xmin) // SUBPIXEL)):
+        ca = max(xlo, -((HALF - xmin) // SUBPIXEL))         # columns of the pixel centres
+        cb = min(xhi, (xmax - HALF) // SUBPIXEL)
+        if cb < ca:
             continue
         # edge functions E = A X + B Y + C, positive inside.  A centre on the edge (E = 0)
         # counts for a left or bottom edge (bias 0), not for a right or top one (bias 1).
         # For row y the condition E(256 x + 128, Yc) >= bias is x >= / <= floor(N / d)
-        # with N changing by 256 B from row to row.
+        # with N changing by 256 B from row to row.  A primitive only a few columns wide
+        # (most of a fine mesh) instead tests E - bias >= 0 at each centre of its bounding
+        # box: the same condition, without the divisions of the set-up.
         Yc0 = ra * SUBPIXEL + HALF
+        small = cb - ca < SMALL_COLUMNS
+        Xc0 = ca * SUBPIXEL + HALF
         for e in range(NV):
             a = e
             b = e + 1 if e + 1 < NV else 0
@@ -249,6 +257,11 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             B = X[b] - X[a]
             C = X[a] * Y[b] - X[b] * Y[a]
             k = 0 if (A > 0 or (A == 0 and B > 0)) else 1
+            if small:
+                eq[e] = A * Xc0 + B * Yc0 + C - k    # at the centre of (ca, ra)
+                esq[e] = B * SUBPIXEL
+                ecol[e] = A * SUBPIXEL
+                continue
             if A == 0:
                 ekind[e] = 0
                 eq[e] = B * Yc0 + C - k          # inside while >= 0
@@ -273,23 +286,38 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             esr[e] = sr
         ready = False
         for y in range(ra, rb + 1):
-            xl = xlo
-            xr = xhi
             empty = False
-            # (selects rather than branches: which way they go changes from edge to edge
-            # and row to row, and mispredicted branches cost more than the arithmetic)
-            for e in range(NV):
-                kind = ekind[e]
-                v = eq[e]
-                xl = max(xl, -v) if kind == 1 else xl
-                xr = min(xr, v) if kind == -1 else xr
-                empty = empty | ((kind == 0) & (v < 0))
-            # step every edge to the next row: quotient and remainder, the carry branch-free
-            for e in range(NV):
-                r = er[e] + esr[e]
-                carry = r >= ed[e]
-                eq[e] += esq[e] + (1 if carry else 0)
-                er[e] = r - (ed[e] if carry else 0)
+            if small:
+                # the first and last column whose centre is inside (a convex primitive's
+                # centres in a row are contiguous)
+                xl = cb + 1
+                xr = ca - 1
+                for x in range(ca, cb + 1):
+                    inside = True
+                    for e in range(NV):
+                        inside = inside & (eq[e] + ecol[e] * (x - ca) >= 0)
+                    xl = min(xl, x) if inside else xl
+                    xr = x if inside else xr
+                for e in range(NV):
+                    eq[e] += esq[e]
+            else:
+                xl = xlo
+                xr = xhi
+                # (selects rather than branches: which way they go changes from edge to edge
+                # and row to row, and mispredicted branches cost more than the arithmetic)
+                for e in range(NV):
+                    kind = ekind[e]
+                    v = eq[e]
+                    xl = max(xl, -v) if kind == 1 else xl
+                    xr = min(xr, v) if kind == -1 else xr
+                    empty = empty | ((kind == 0) & (v < 0))
+                # step every edge to the next row: quotient and remainder, the carry
+                # branch-free
+                for e in range(NV):
+                    r = er[e] + esr[e]
+                    carry = r >= ed[e]
+                    eq[e] += esq[e] + (1 if carry else 0)
+                    er[e] = r - (ed[e] if carry else 0)
             if empty or xr < xl:
                 continue
             if not ready:
