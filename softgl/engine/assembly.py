@@ -34,10 +34,11 @@ class Polygons:
     order, their fan triangles (T, 3) with the polygon and provoking vertex of each, and,
     computed only when asked for (outlines, points, selection), the boundary edges."""
 
-    def __init__(self, loops, provoking_of_polygon):
+    def __init__(self, loops, provoking_of_polygon, sequential=False):
         self.loops = loops
         P, k = loops.shape
         self.count = P
+        self.sequential = sequential        # loops are 0, 1, 2, ... in order (GL_TRIANGLES)
         if k == 3:                          # triangles are their own fans
             self.triangles = loops
             self.polygon = _ar(P)
@@ -51,9 +52,18 @@ class Polygons:
 
     def map_vertices(self, idx):
         """Replace vertex numbers by idx[number] (glDrawElements' indices)."""
-        self.loops = idx[self.loops]
-        self.triangles = idx[self.triangles]
-        self.provoking = idx[self.provoking]
+        P, k = self.loops.shape
+        if self.sequential:                 # no gather: the first P k indices, as they are
+            self.loops = np.ascontiguousarray(idx[:P * k]).reshape(P, k)
+        else:
+            self.loops = idx[self.loops]
+        if k == 3:                          # triangles are their loops (see __init__)
+            self.triangles = self.loops
+            self.provoking = self.loops[:, 2].copy() if self.sequential else idx[self.provoking]
+        else:
+            self.triangles = idx[self.triangles]
+            self.provoking = idx[self.provoking]
+        self.sequential = False
         for derived in ("edges", "corners"):
             self.__dict__.pop(derived, None)
 
@@ -103,7 +113,7 @@ def _polygon_loops(mode, n):
     """Vertex index lists of the polygons (each in boundary order) and provoking vertices."""
     if mode == C.GL_TRIANGLES:
         m = n // 3
-        loops = np.stack([3 * _ar(m), 3 * _ar(m) + 1, 3 * _ar(m) + 2], axis=1)
+        loops = _ar(3 * m).reshape(m, 3)
         return loops, loops[:, 2].copy()
     if mode == C.GL_TRIANGLE_STRIP:
         m = max(n - 2, 0)
@@ -139,7 +149,7 @@ def polygons(mode, n):
     if loops.size == 0:
         loops = np.zeros((0, 3), np.int64)
         prov = np.zeros(0, np.int64)
-    return Polygons(loops, prov)
+    return Polygons(loops, prov, sequential=mode == C.GL_TRIANGLES)
 
 
 def assemble(mode, n):
