@@ -289,11 +289,19 @@ def window_coordinates(clip, viewport, depth_range):
     """(n, 4) float64: window x, y, z and 1/w (§2.11.1)."""
     x, y, w, h = viewport
     n, f = depth_range
-    with np.errstate(all="ignore"):
-        q = 1.0 / clip[:, 3]
-        out = np.empty((clip.shape[0], 4), np.float64)
-        out[:, 0] = (clip[:, 0] * q + 1.0) * (w * 0.5) + x
-        out[:, 1] = (clip[:, 1] * q + 1.0) * (h * 0.5) + y
-        out[:, 2] = clip[:, 2] * q * ((f - n) * 0.5) + (f + n) * 0.5
-        out[:, 3] = q
+    return _window_coordinates(np.ascontiguousarray(clip, np.float64), float(x), float(y),
+                               w * 0.5, h * 0.5, (f - n) * 0.5, (f + n) * 0.5)
+
+
+@njit(**_JIT)
+def _window_coordinates(clip, x, y, half_w, half_h, half_depth, mid_depth):
+    """The perspective divide and the viewport transform in one pass over the vertices."""
+    N = clip.shape[0]
+    out = np.empty((N, 4), np.float64)
+    for i in range(N):
+        q = 1.0 / clip[i, 3]
+        out[i, 0] = (clip[i, 0] * q + 1.0) * half_w + x
+        out[i, 1] = (clip[i, 1] * q + 1.0) * half_h + y
+        out[i, 2] = clip[i, 2] * q * half_depth + mid_depth
+        out[i, 3] = q
     return out
