@@ -5,9 +5,11 @@ so the switches PyOpenGL programs set there live here too.
 """
 __version__ = "0.1.0"
 
+from softgl import _heap as _heap
 from softgl import _jit_cache as _jit_cache
 
 _jit_cache.install()          # before any kernel module is imported
+_heap.install()               # large per-frame arrays stay in the heap (see _heap.py)
 
 # PyOpenGL's global switches (OpenGL.ERROR_CHECKING etc.).  ERROR_CHECKING makes every
 # GL call that records an error raise softgl.error.GLError, as PyOpenGL does by default.
