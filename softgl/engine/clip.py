@@ -21,16 +21,20 @@ _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
 @njit(**_JIT)
 def plane_distances(clip, eye, user_planes):
-    """(n, 7 + P) signed distances; non-finite vertices are outside everything."""
+    """(n, 7 + P) signed distances to the view volume's planes and the user clip planes,
+    and each vertex's outcode (bit k set: outside plane k, d < 0 or NaN), in one pass;
+    non-finite vertices are outside everything."""
     n = clip.shape[0]
     P = user_planes.shape[0]
     d = np.empty((n, 7 + P), np.float64)
+    codes = np.zeros(n, np.int64)
     for i in range(n):
         x, y, z, w = clip[i, 0], clip[i, 1], clip[i, 2], clip[i, 3]
         finite = np.isfinite(x) and np.isfinite(y) and np.isfinite(z) and np.isfinite(w)
         if not finite:
             for k in range(7 + P):
                 d[i, k] = -1.0
+            codes[i] = (1 << (7 + P)) - 1
             continue
         d[i, 0] = w + x
         d[i, 1] = w - x
@@ -42,20 +46,11 @@ def plane_distances(clip, eye, user_planes):
         for k in range(P):
             d[i, 7 + k] = (user_planes[k, 0] * eye[i, 0] + user_planes[k, 1] * eye[i, 1]
                            + user_planes[k, 2] * eye[i, 2] + user_planes[k, 3] * eye[i, 3])
-    return d
-
-
-@njit(**_JIT)
-def outcodes(d):
-    n, m = d.shape
-    codes = np.zeros(n, np.int64)
-    for i in range(n):
         c = 0
-        for k in range(m):
-            if not d[i, k] >= 0.0:
-                c |= 1 << k
+        for k in range(7 + P):
+            c |= (0 if d[i, k] >= 0.0 else 1) << k
         codes[i] = c
-    return codes
+    return d, codes
 
 
 @njit(**_JIT)

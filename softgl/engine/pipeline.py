@@ -109,8 +109,7 @@ def draw(ctx, mode, batch, indices=None):
 # ---------------------------------------------------------------------------- points
 def _draw_points(ctx, vout, pts, setup):
     st = ctx.state
-    d = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
-    codes = CL.outcodes(d)
+    d, codes = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
     keep = codes[pts] == 0
     pts = pts[keep]
     if pts.size == 0:
@@ -142,8 +141,7 @@ def _point_size(ctx):
 def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=None,
                    win_z_offset=None, prim_of=None):
     st = ctx.state
-    d = CL.plane_distances(clipc, eye, user_clip_planes(ctx))
-    codes = CL.outcodes(d)
+    d, codes = CL.plane_distances(clipc, eye, user_clip_planes(ctx))
     back = np.zeros((1, 4), np.float32)
     segs2, src, nclip, neye, nvar, _ = CL.clip_segments(clipc, eye, var, back, False,
                                                        segs.astype(np.int64), d, codes)
@@ -197,8 +195,7 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
 def _draw_polygons(ctx, mode, vout, prim, setup):
     st = ctx.state
     en = st.enabled
-    d = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
-    codes = CL.outcodes(d)
+    d, codes = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
     tris, src, nclip, neye, nvar, nback = CL.clip_polygons(
         vout.clip, vout.eye, vout.var, vout.back, vout.two_sided, prim.triangles, d, codes)
     if tris.shape[0] == 0 and prim.count == 0:
@@ -367,8 +364,7 @@ def _draw_polygon_outlines(ctx, vout, prim, win, front, flat, line_poly, point_p
         rows = prim.corners[sel]
         pol = prim.edge_polygon[sel]
         var, clipc, eye = _gather(vout, rows, ~front[pol], poly_prov[pol] if flat else None)
-        d = CL.plane_distances(clipc, eye, user_clip_planes(ctx))
-        inside = CL.outcodes(d) == 0
+        inside = CL.plane_distances(clipc, eye, user_clip_planes(ctx))[1] == 0
         if not inside.any():
             return
         pwin = CL.window_coordinates(clipc, st.viewport, st.depth_range)

@@ -68,8 +68,7 @@ def draw(ctx, mode, batch, indices=None):
     n = batch.count if indices is None else len(indices)
     kind, prim = assembly.assemble(mode, n)
     idx = np.arange(batch.count) if indices is None else np.asarray(indices, np.int64)
-    d = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
-    codes = CL.outcodes(d)
+    d, codes = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
     feedback = st.render_mode == C.GL_FEEDBACK
     texcoords = None
     if feedback and ctx.feedback_type in (C.GL_3D_COLOR_TEXTURE, C.GL_4D_COLOR_TEXTURE):
