@@ -196,6 +196,9 @@ def clip_polygons(clip, eye, var, back, two_sided, tris, d, codes):
     nvar = np.empty((cap_v, var.shape[1]), np.float32)
     nback = np.empty((cap_v if two_sided else 1, back.shape[1]), np.float32)
     nd = np.empty((cap_v, m), np.float64)
+    if keep == T:                       # all inside (the usual case): the triangles as they are
+        return (tris, np.arange(T), nclip[:0], neye[:0], nvar[:0],
+                nback[:0 if two_sided else 1])
     out = np.empty((keep + nclipped * (m + 1), 3), np.int64)
     source = np.empty(keep + nclipped * (m + 1), np.int64)
     poly = np.empty(3 + m + 1, np.int64)
