@@ -7,10 +7,7 @@ import pytest
 from conftest import read_rgb
 
 
-def _scene(gl, rng, mode, perspective, depth_func):
-    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
-    gl.glClearDepth(0.0 if depth_func == gl.GL_GREATER else 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+def _projection(gl, perspective):
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
     if perspective:
@@ -19,6 +16,13 @@ def _scene(gl, rng, mode, perspective, depth_func):
         gl.glOrtho(-1, 1, -1, 1, 1, 10)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
+
+
+def _scene(gl, rng, mode, perspective, depth_func):
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClearDepth(0.0 if depth_func == gl.GL_GREATER else 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _projection(gl, perspective)
     gl.glEnable(gl.GL_DEPTH_TEST)
     gl.glDepthFunc(depth_func)
     gl.glShadeModel(gl.GL_SMOOTH)
@@ -49,14 +53,7 @@ def test_smooth_fast_path_equals_general_path(gl, prim, perspective, depth_func)
 def _smooth_lines(gl, rng, perspective, depth, blend, flat, width):
     gl.glClearColor(0.3, 0.1, 0.2, 0.6)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    if perspective:
-        gl.glFrustum(-1, 1, -1, 1, 1, 10)
-    else:
-        gl.glOrtho(-1, 1, -1, 1, 1, 10)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    _projection(gl, perspective)
     (gl.glEnable if depth else gl.glDisable)(gl.GL_DEPTH_TEST)
     gl.glDepthFunc(gl.GL_LESS)
     (gl.glEnable if blend else gl.glDisable)(gl.GL_BLEND)
