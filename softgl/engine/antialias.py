@@ -347,8 +347,8 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
     const_rgba = np.zeros(4, np.float32)
     cx = np.empty(4)
     cy = np.empty(4)
-    ca = np.empty(4)               # colour planes along the segment (fused spans)
-    cd = np.empty(4)
+    ca = np.empty(K)               # per varying: a/w at the first end point, its change
+    cd = np.empty(K)               # to the second (the segment's planes along t)
     half = 0.5 * width
     reach = half + 0.5                  # pixels with centres this far across get coverage
     watching = INS.watching_rows(fsi, row0, row1)
@@ -398,15 +398,12 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
         gx = ux / length
         gy = uy / length
         for k in range(K):
-            pa = var[a, k] * qa
-            pd = var[b, k] * qb - pa
-            planes[k, 1] = pd * gx
-            planes[k, 2] = pd * gy
+            ca[k] = var[a, k] * qa
+            cd[k] = var[b, k] * qb - ca[k]
+            planes[k, 1] = cd[k] * gx
+            planes[k, 2] = cd[k] * gy
         planes[K, 1] = (qb - qa) * gx
         planes[K, 2] = (qb - qa) * gy
-        for c in range(4):
-            ca[c] = var[a, c] * qa
-            cd[c] = var[b, c] * qb - ca[c]
         for y in range(ra, rb + 1):
             xmin, xmax = _slab_xrange(cx, cy, 4, float(y), float(y + 1))
             if not (xmin <= xmax):
@@ -438,14 +435,12 @@ def smooth_line_band(band, offsets, ids, win, var, segs, flat, prov, width, colo
                 continue
             t0 = U0 / length
             for k in range(K):
-                pa = var[a, k] * qa
-                planes[k, 0] = pa + t0 * (var[b, k] * qb - pa)
+                planes[k, 0] = ca[k] + t0 * cd[k]
             planes[K, 0] = qa + t0 * (qb - qa)
             for k in range(K):
                 if const and k < 4:
                     continue
-                pa = var[a, k] * qa
-                pd = var[b, k] * qb - pa
+                pa, pd = ca[k], cd[k]
                 if k < 4:
                     for i in range(n):
                         rgba[k, i] = (pa + tvals[i] * pd) * wvals[i]

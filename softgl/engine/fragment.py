@@ -146,13 +146,21 @@ def shade_span(y, x0, n, z, rgba, var, planes, mask, cov, use_cov, const_color, 
 
 
 @njit(inline="always", **_JIT)
+def no_fragment_shading(fsi):
+    """No stage between rasterization and the tests changes a fragment's colour (texturing,
+    colour sum, fog, Phong shading), no occlusion query counts it and no pixel is watched
+    (engine/inspector.py): the condition of the rasterizers' fused spans."""
+    return (fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0 and fsi[F.FOG] == 0
+            and fsi[F.PHONG_SLOT] == 0 and fsi[F.SAMPLE_COUNTER] == 0
+            and fsi.shape[0] <= F.FSI_SIZE)
+
+
+@njit(inline="always", **_JIT)
 def constant_path(fsi, is_polygon):
     """True when a flat-coloured primitive needs no per-fragment work but the depth test
     and the write (shade_constant_span then does the whole pipeline)."""
-    return (fsi[F.SIMPLE_WRITE] != 0 and fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0
-            and fsi[F.FOG] == 0 and fsi[F.PHONG_SLOT] == 0
-            and not (is_polygon and fsi[F.POLYGON_STIPPLE]) and fsi[F.SAMPLE_COUNTER] == 0
-            and fsi.shape[0] <= F.FSI_SIZE)          # no pixel watched (engine/inspector.py)
+    return (fsi[F.SIMPLE_WRITE] != 0 and no_fragment_shading(fsi)
+            and not (is_polygon and fsi[F.POLYGON_STIPPLE]))
 
 
 @njit(inline="always", **_JIT)
@@ -160,13 +168,11 @@ def coverage_path(fsi, nbuf):
     """True when an antialiased (coverage-carrying) primitive needs no per-fragment work
     but the coverage, a GL_LESS depth test and the over-blend or a plain write into one
     buffer (the rasterizer's loop and fused_fragment then do the whole pipeline)."""
-    return (nbuf == 1 and fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0
-            and fsi[F.FOG] == 0 and fsi[F.PHONG_SLOT] == 0 and fsi[F.SAMPLE_COUNTER] == 0
+    return (nbuf == 1 and no_fragment_shading(fsi)
             and fsi[F.ALPHA_TEST] == 0 and fsi[F.STENCIL_TEST] == 0
             and fsi[F.ANY_COLOR_WRITE] != 0
             and (fsi[F.SIMPLE_WRITE] != 0 or B.is_over_blend(fsi))
-            and (fsi[F.DEPTH_TEST] == 0 or fsi[F.DEPTH_FUNC] == F.FUNC_LESS)
-            and fsi.shape[0] <= F.FSI_SIZE)          # no pixel watched (engine/inspector.py)
+            and (fsi[F.DEPTH_TEST] == 0 or fsi[F.DEPTH_FUNC] == F.FUNC_LESS))
 
 
 @njit(inline="always", **_JIT)
