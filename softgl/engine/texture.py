@@ -318,75 +318,94 @@ def _wrap(c, N, lin, rep, mir, bord):
     cc = min(max(cc, lo), one - lo)
     u = cc * fN - half * lin
     fu = np.floor(u)
-    k = np.int32(fu)
+    # (int32 throughout: Numba widens int32 sums to 64 bits, which halves the vector width)
+    i32 = np.int32
+    k = i32(fu)
     w = (u - fu) * lin
-    if rep and k < 0:
-        k = k + np.int32(N)
-    kmin = np.int32(-1) if (bord or lin > half) else np.int32(0)
-    kmax = np.int32(N) if bord else np.int32(N - 1)
-    return min(max(k, kmin), kmax), w
+    k = i32(k + i32(N)) if (rep and k < 0) else k
+    kmin = i32(-1) if (bord or lin > half) else i32(0)
+    kmax = i32(N) if bord else i32(N - 1)
+    return i32(min(max(k, kmin), kmax)), w
+
+
+@njit(inline="always", **_JIT)
+def _address(s, t, W, H, org, li, modes, has_t):
+    """One fragment's filter footprint in a padded level of W x H texels at org: the
+    address of its first corner, the row stride, and the upper-tap weights along s and t.
+    Without a t axis (has_t 0) t adds index 0 and weight 0; it is computed all the same,
+    as a branch would keep the loop from vectorizing."""
+    rep_s, mir_s, bord_s, rep_t, mir_t, bord_t = modes[0], modes[1], modes[2], modes[3], modes[4], modes[5]
+    i0, ws = _wrap(s, W, li, rep_s, mir_s, bord_s)
+    j0, wt = _wrap(t, H, li, rep_t, mir_t, bord_t)
+    i32 = np.int32
+    row = i32(W + i32(3))
+    return i32(i32(org + i0) + i32(i32(j0 * has_t) * row)), row, ws, wt * np.float32(has_t)
+
+
+@njit(inline="always", **_JIT)
+def _address_3d(s, t, r, W, H, D, org, li, modes):
+    """_address in a level of depth D, with the slice stride and the weight along r."""
+    a, row, ws, wt = _address(s, t, W, H, org, li, modes, np.int32(1))
+    k0, wr = _wrap(r, D, li, modes[6], modes[7], modes[8])
+    sl = np.int32(np.int32(H + np.int32(3)) * row)
+    return np.int32(a + np.int32(k0 * sl)), row, sl, ws, wt, wr
 
 
 @njit(**_JIT)
-def _texel_addresses(n, desc, u, fs, iscr, lev_row, uniform_level, level_value):
-    """Per fragment: the size and origin of its level (and cube face), the wrapped texel
-    indices and weights along each axis, and the address of the first filter corner with
-    the row and slice strides of the padded level (I_ADDR, I_ROW, I_SLICE)."""
+def _texel_addresses(n, desc, u, fs, iscr, lev_row, uniform, level_value, lin_value):
+    """Per fragment: the wrapped texel indices and weights along each axis of its level
+    (and cube face), as the address of the first filter corner with the row and slice
+    strides of the padded level (I_ADDR, I_ROW, I_SLICE) and the weights F_WS.. .
+    uniform: every fragment samples level level_value with filter lin_value (the level's
+    size is then a constant of the loop, which keeps it short)."""
     tgt = desc[u, D_TARGET]
     cube = tgt == T_CUBE
     has_t = np.int32(0 if tgt == T_1D else 1)
-    fhas_t = np.float32(has_t)
-    if uniform_level and not cube:
-        e = D_LEVELS + level_value * LEVEL_ENTRY
-        o0 = np.int32(desc[u, e])
-        w0 = max(np.int32(desc[u, e + 1]), np.int32(1))
-        h0 = max(np.int32(desc[u, e + 2]), np.int32(1))
-        dd0 = max(np.int32(desc[u, e + 3]), np.int32(1))
-        for i in range(n):
-            iscr[I_ORG, i] = o0
-            iscr[I_W, i] = w0
-            iscr[I_H, i] = h0
-            iscr[I_D, i] = dd0
-    else:
-        for i in range(n):
-            f = iscr[I_FACE, i] if cube else 0
-            e = D_LEVELS + (f * MAX_LEVELS + iscr[lev_row, i]) * LEVEL_ENTRY
-            iscr[I_ORG, i] = np.int32(desc[u, e])
-            iscr[I_W, i] = max(np.int32(desc[u, e + 1]), np.int32(1))
-            iscr[I_H, i] = max(np.int32(desc[u, e + 2]), np.int32(1))
-            iscr[I_D, i] = max(np.int32(desc[u, e + 3]), np.int32(1))
+    three_d = tgt == T_3D
     ms, mt, mr = desc[u, D_WRAP_S], desc[u, D_WRAP_T], desc[u, D_WRAP_R]
-    rep_s, mir_s, bord_s = ms == WRAP_REPEAT, ms == WRAP_MIRRORED_REPEAT, ms == WRAP_CLAMP_TO_BORDER
-    rep_t, mir_t, bord_t = mt == WRAP_REPEAT, mt == WRAP_MIRRORED_REPEAT, mt == WRAP_CLAMP_TO_BORDER
-    rep_r, mir_r, bord_r = mr == WRAP_REPEAT, mr == WRAP_MIRRORED_REPEAT, mr == WRAP_CLAMP_TO_BORDER
-    three = np.int32(3)
-    if tgt == T_3D:
+    modes = (ms == WRAP_REPEAT, ms == WRAP_MIRRORED_REPEAT, ms == WRAP_CLAMP_TO_BORDER,
+             mt == WRAP_REPEAT, mt == WRAP_MIRRORED_REPEAT, mt == WRAP_CLAMP_TO_BORDER,
+             mr == WRAP_REPEAT, mr == WRAP_MIRRORED_REPEAT, mr == WRAP_CLAMP_TO_BORDER)
+    S, T, R = fs[F_S], fs[F_T], fs[F_R]
+    A, ROW, SL = iscr[I_ADDR], iscr[I_ROW], iscr[I_SLICE]
+    WS, WT, WR = fs[F_WS], fs[F_WT], fs[F_WR]
+    if uniform and not cube:
+        e = D_LEVELS + level_value * LEVEL_ENTRY
+        org = np.int32(desc[u, e])
+        W = max(np.int32(desc[u, e + 1]), np.int32(1))
+        H = max(np.int32(desc[u, e + 2]), np.int32(1))
+        D = max(np.int32(desc[u, e + 3]), np.int32(1))
+        if three_d:
+            for i in range(n):
+                A[i], ROW[i], SL[i], WS[i], WT[i], WR[i] = _address_3d(S[i], T[i], R[i], W, H, D,
+                                                                       org, lin_value, modes)
+        else:
+            for i in range(n):
+                A[i], ROW[i], WS[i], WT[i] = _address(S[i], T[i], W, H, org, lin_value, modes,
+                                                      has_t)
+        return
+    # the level of each fragment first (a gather from desc), so that the wrap loop vectorizes
+    ORG, LW, LH, LD = iscr[I_ORG], iscr[I_W], iscr[I_H], iscr[I_D]
+    for i in range(n):
+        f = iscr[I_FACE, i] if cube else 0
+        lev = level_value if uniform else iscr[lev_row, i]      # (uniform: a cube map)
+        e = D_LEVELS + (f * MAX_LEVELS + lev) * LEVEL_ENTRY
+        ORG[i] = np.int32(desc[u, e])
+        LW[i] = max(np.int32(desc[u, e + 1]), np.int32(1))
+        LH[i] = max(np.int32(desc[u, e + 2]), np.int32(1))
+        LD[i] = max(np.int32(desc[u, e + 3]), np.int32(1))
+    LIN = fs[F_LIN]
+    if uniform:
         for i in range(n):
-            W = iscr[I_W, i]
-            H = iscr[I_H, i]
-            li = fs[F_LIN, i]
-            i0, w0 = _wrap(fs[F_S, i], W, li, rep_s, mir_s, bord_s)
-            j0, w1 = _wrap(fs[F_T, i], H, li, rep_t, mir_t, bord_t)
-            k0, w2 = _wrap(fs[F_R, i], iscr[I_D, i], li, rep_r, mir_r, bord_r)
-            row = W + three
-            sl = (H + three) * row
-            iscr[I_ADDR, i] = iscr[I_ORG, i] + k0 * sl + j0 * row + i0
-            iscr[I_ROW, i] = row
-            iscr[I_SLICE, i] = sl
-            fs[F_WS, i] = w0
-            fs[F_WT, i] = w1
-            fs[F_WR, i] = w2
+            LIN[i] = lin_value
+    if three_d:
+        for i in range(n):
+            A[i], ROW[i], SL[i], WS[i], WT[i], WR[i] = _address_3d(S[i], T[i], R[i], LW[i], LH[i],
+                                                                   LD[i], ORG[i], LIN[i], modes)
     else:
         for i in range(n):
-            W = iscr[I_W, i]
-            li = fs[F_LIN, i]
-            i0, w0 = _wrap(fs[F_S, i], W, li, rep_s, mir_s, bord_s)
-            j0, w1 = _wrap(fs[F_T, i], iscr[I_H, i], li, rep_t, mir_t, bord_t)
-            row = W + three
-            iscr[I_ADDR, i] = iscr[I_ORG, i] + j0 * has_t * row + i0
-            iscr[I_ROW, i] = row
-            fs[F_WS, i] = w0
-            fs[F_WT, i] = w1 * fhas_t
+            A[i], ROW[i], WS[i], WT[i] = _address(S[i], T[i], LW[i], LH[i], ORG[i], LIN[i], modes,
+                                                  has_t)
 
 
 @njit(**_JIT)
@@ -416,8 +435,11 @@ def _lerp2(a, b, w):
     at bits 0 and 16 (mask 0x00FF00FF), w the weight of b in 0..256.  Rounded (+128 per
     lane before the shift; a lane peaks at 255 * 256 + 128 < 2^16): truncating here biased
     every LINEAR sample low, by up to 3 steps after the two stages of a bilinear filter."""
-    return (((a * (np.uint32(256) - w) + b * w + np.uint32(0x00800080)) >> np.uint32(8))
-            & np.uint32(0x00FF00FF))
+    u = np.uint32
+    # (every intermediate truncated to 32 bits: Numba widens uint32 products to 64 bits,
+    # and the loops vectorize at half the width then)
+    t = u(u(u(a * u(u(256) - w)) + u(b * w)) + u(0x00800080))
+    return u(u(t >> u(8)) & u(0x00FF00FF))
 
 
 @njit(inline="always", **_JIT)
@@ -433,50 +455,89 @@ def _bilerp(t0, t1, t2, t3, wx, wy):
 
 @njit(inline="always", **_JIT)
 def _weight8(w):
-    """A filter weight in [0, 1] as 0..256 fixed point (llvmpipe filters RGBA8 likewise)."""
-    return np.uint32(w * np.float32(256.0) + np.float32(0.5))
+    """A filter weight in [0, 1] as 0..256 fixed point (llvmpipe filters RGBA8 likewise).
+    (Through int32: AVX2 converts floats to signed 32-bit lanes only, and unsigned
+    conversions made the whole loop run in 64-bit lanes.)"""
+    return np.uint32(np.int32(w * np.float32(256.0) + np.float32(0.5)))
 
 
 @njit(inline="always", **_JIT)
-def _add_rgba(res, u, i, rb, ga, k):
+def _channels(rb, ga, k):
+    """The four channels of a filtered texel (R | B << 16, G | A << 16), times k."""
     m8 = np.uint32(255)
     s16 = np.uint32(16)
-    res[u, 0, i] += np.float32(rb & m8) * k
-    res[u, 1, i] += np.float32(ga & m8) * k
-    res[u, 2, i] += np.float32((rb >> s16) & m8) * k
-    res[u, 3, i] += np.float32((ga >> s16) & m8) * k
+    return (np.float32(np.int32(rb & m8)) * k, np.float32(np.int32(ga & m8)) * k,
+            np.float32(np.int32((rb >> s16) & m8)) * k, np.float32(np.int32((ga >> s16) & m8)) * k)
+
+
+@njit(inline="always", **_JIT)
+def _weight(lw_i, lw_row, k0):
+    return lw_i * INV255 if lw_row else k0
+
+
+@njit(inline="always", **_JIT)
+def _added(c, prev, first):
+    return c + (np.float32(0.0) if first else prev)
 
 
 @njit(**_JIT)
-def _accumulate_color(n, tx, ncorner, fs, res, u):
+def _accumulate_color(n, tx, ncorner, fs, res, u, lw_row, lw, first):
     """Filter the fetched RGBA8 corners with the axis weights (8-bit fixed point, two
-    channels per 32-bit word); res[u] += F_LW * value."""
+    channels per 32-bit word); res[u] += weight * value, where the weight is F_LW per
+    fragment if lw_row, else lw; first: res[u] = weight * value (nothing sampled yet).
+    (Each loop loads and stores in its own body, which lets LLVM vectorize it.)"""
     m = np.uint32(0x00FF00FF)
     e = np.uint32(8)
+    r0, r1, r2, r3 = res[u, 0], res[u, 1], res[u, 2], res[u, 3]
+    lws = fs[F_LW]
+    ws, wt, wr = fs[F_WS], fs[F_WT], fs[F_WR]
+    k0 = lw * INV255
     if ncorner == 1:
         for i in range(n):
             t0 = tx[0, i]
-            _add_rgba(res, u, i, t0 & m, (t0 >> e) & m, fs[F_LW, i] * INV255)
+            c0, c1, c2, c3 = _channels(t0 & m, (t0 >> e) & m, _weight(lws[i], lw_row, k0))
+            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
+            r0[i] = _added(c0, p0, first)
+            r1[i] = _added(c1, p1, first)
+            r2[i] = _added(c2, p2, first)
+            r3[i] = _added(c3, p3, first)
     elif ncorner == 2:
         for i in range(n):
             t0 = tx[0, i]
             t1 = tx[1, i]
-            wx = _weight8(fs[F_WS, i])
-            _add_rgba(res, u, i, _lerp2(t0 & m, t1 & m, wx), _lerp2((t0 >> e) & m, (t1 >> e) & m, wx),
-                      fs[F_LW, i] * INV255)
+            wx = _weight8(ws[i])
+            c0, c1, c2, c3 = _channels(_lerp2(t0 & m, t1 & m, wx),
+                                       _lerp2((t0 >> e) & m, (t1 >> e) & m, wx),
+                                       _weight(lws[i], lw_row, k0))
+            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
+            r0[i] = _added(c0, p0, first)
+            r1[i] = _added(c1, p1, first)
+            r2[i] = _added(c2, p2, first)
+            r3[i] = _added(c3, p3, first)
     elif ncorner == 4:
         for i in range(n):
-            rb, ga = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], _weight8(fs[F_WS, i]),
-                             _weight8(fs[F_WT, i]))
-            _add_rgba(res, u, i, rb, ga, fs[F_LW, i] * INV255)
+            rb, ga = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], _weight8(ws[i]),
+                             _weight8(wt[i]))
+            c0, c1, c2, c3 = _channels(rb, ga, _weight(lws[i], lw_row, k0))
+            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
+            r0[i] = _added(c0, p0, first)
+            r1[i] = _added(c1, p1, first)
+            r2[i] = _added(c2, p2, first)
+            r3[i] = _added(c3, p3, first)
     else:
         for i in range(n):
-            wx = _weight8(fs[F_WS, i])
-            wy = _weight8(fs[F_WT, i])
-            rb, ga = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], wx, wy)
+            wx = _weight8(ws[i])
+            wy = _weight8(wt[i])
+            rb1, ga1 = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], wx, wy)
             rb2, ga2 = _bilerp(tx[4, i], tx[5, i], tx[6, i], tx[7, i], wx, wy)
-            wz = _weight8(fs[F_WR, i])
-            _add_rgba(res, u, i, _lerp2(rb, rb2, wz), _lerp2(ga, ga2, wz), fs[F_LW, i] * INV255)
+            wz = _weight8(wr[i])
+            c0, c1, c2, c3 = _channels(_lerp2(rb1, rb2, wz), _lerp2(ga1, ga2, wz),
+                                       _weight(lws[i], lw_row, k0))
+            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
+            r0[i] = _added(c0, p0, first)
+            r1[i] = _added(c1, p1, first)
+            r2[i] = _added(c2, p2, first)
+            r3[i] = _added(c3, p3, first)
 
 
 @njit(inline="always", **_JIT)
@@ -526,8 +587,11 @@ def _accumulate_depth(n, tx, ncorner, fs, res, u, compare, func):
 
 
 @njit(**_JIT)
-def _sample_at(n, texels, desc, u, fs, iscr, tx, res, uniform, ul1, ul2, ufrac, ulin):
-    """Sample the level(s) of each fragment at F_S/F_T/F_R; res[u] += F_WGT * value."""
+def _sample_at(n, texels, desc, u, fs, iscr, tx, res, uniform, ul1, ul2, ufrac, ulin, first):
+    """Sample the level(s) of each fragment at F_S/F_T/F_R; res[u] += F_WGT * value.
+    uniform: every fragment takes levels ul1, ul2 with weights 1 - ufrac, ufrac and the
+    filter ulin, and F_WGT is 1 (the rows F_FRAC, F_LIN, I_L1, I_L2 are not read);
+    first: res[u] holds nothing yet (colour textures; depth ones add to zeros)."""
     tgt = desc[u, D_TARGET]
     dims = 1 if tgt == T_1D else (3 if tgt == T_3D else 2)
     if uniform:
@@ -544,17 +608,23 @@ def _sample_at(n, texels, desc, u, fs, iscr, tx, res, uniform, ul1, ul2, ufrac, 
     ncorner = (1 << dims) if any_linear else 1
     depth = desc[u, D_DEPTH] != 0
     for level in range(2 if two else 1):
-        for i in range(n):
-            f = fs[F_FRAC, i]
-            fs[F_LW, i] = fs[F_WGT, i] * (f if level else np.float32(1.0) - f)
+        lw = ufrac if level else np.float32(1.0) - ufrac
+        if not uniform:
+            for i in range(n):
+                f = fs[F_FRAC, i]
+                fs[F_LW, i] = fs[F_WGT, i] * (f if level else np.float32(1.0) - f)
+        elif depth:
+            for i in range(n):
+                fs[F_LW, i] = lw
         _texel_addresses(n, desc, u, fs, iscr, I_L2 if level else I_L1, uniform,
-                         ul2 if level else ul1)
+                         ul2 if level else ul1, ulin)
         _fetch_corners(n, texels, iscr, ncorner, tx)
         if depth:
             _accumulate_depth(n, tx, ncorner, fs, res, u, desc[u, D_COMPARE] != 0,
                               desc[u, D_COMPARE_FUNC])
         else:
-            _accumulate_color(n, tx, ncorner, fs, res, u)
+            _accumulate_color(n, tx, ncorner, fs, res, u, not uniform, lw,
+                              first and level == 0)
 
 
 @njit(**_JIT)
@@ -613,15 +683,9 @@ def sample_unit(n, off, var, planes, texels, desc, par, u, res, fs, iscr, tx):
     ul1, ul2, ufrac, ulin = _select(lam_u, minf, magf, c, base, q)
     if per_fragment:
         _select_levels(n, fs, iscr, minf, magf, c, base, q)
-    else:
+    if desc[u, D_DEPTH]:
         for i in range(n):
-            iscr[I_L1, i] = ul1
-            iscr[I_L2, i] = ul2
-            fs[F_FRAC, i] = ufrac
-            fs[F_LIN, i] = ulin
-    for ch in range(4):
-        for i in range(n):
-            res[u, ch, i] = np.float32(0.0)
+            res[u, 0, i] = np.float32(0.0)
     nmax = 1
     if aniso:
         for i in range(n):
@@ -638,11 +702,11 @@ def sample_unit(n, off, var, planes, texels, desc, par, u, res, fs, iscr, tx):
                 fs[F_WGT, i] = np.float32(1.0) / np.float32(nn) if k < nn else np.float32(0.0)
                 for a in range(3):
                     fs[F_S + a, i] = _sane(fs[F_S0 + a, i] + off_k * fs[F_AX + a, i])
-        else:
+        elif per_fragment:
             for i in range(n):
                 fs[F_WGT, i] = np.float32(1.0)
         _sample_at(n, texels, desc, u, fs, iscr, tx, res, not per_fragment, ul1, ul2, ufrac,
-                   ulin)
+                   ulin, k == 0)
 
 
 # ----------------------------------------------------------------------------- environment

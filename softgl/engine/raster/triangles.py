@@ -395,7 +395,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                     wspan[i] = inv_q0
             else:
                 for i in range(n):
-                    wspan[i] = 1.0 / (qs + qx * i)
+                    wspan[i] = 1.0 / (qs + qx * np.float64(np.int32(i)))
             for k in range(K):
                 if const and k < 4:
                     continue
@@ -403,10 +403,10 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 pxk = pgrad[k, 0]
                 if k < 4:
                     for i in range(n):
-                        rgba[k, i] = (ps + pxk * i) * wspan[i]
+                        rgba[k, i] = (ps + pxk * np.float64(np.int32(i))) * wspan[i]
                 else:
                     for i in range(n):
-                        vspan[k, i] = (ps + pxk * i) * wspan[i]
+                        vspan[k, i] = (ps + pxk * np.float64(np.int32(i))) * wspan[i]
             FR.shade_span(y, xl, n, zspan, rgba, vspan, planes, mask, cov, False, const,
                           const_rgba, is_polygon, colors, colors32, depth, stencil,
                           draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params)
