@@ -191,83 +191,75 @@ def fused_fragment(d, r, g, b, a, live, over, force_alpha):
 
 
 @njit(inline="always", **_JIT)
-def pack_constant(const_rgba, fsi):
-    a = 255 if fsi[F.ALPHA_BITS] == 0 else B.to_unorm8(const_rgba[3])
-    return B.pack_rgba8(B.to_unorm8(const_rgba[0]), B.to_unorm8(const_rgba[1]),
-                        B.to_unorm8(const_rgba[2]), a)
+def pack_constant(r, g, b, a, force_alpha):
+    """A flat colour as the packed RGBA8 pixel shade_constant_span writes."""
+    return B.pack_rgba8(B.to_unorm8(r), B.to_unorm8(g), B.to_unorm8(b),
+                        255 if force_alpha else B.to_unorm8(a))
 
 
 @njit(inline="always", **_JIT)
 def shade_constant_span(y, x0, n, zs, zx, packed, colors32, depth, draw_bufs, fsi):
     """shade_span for a flat-coloured span with nothing but the depth test before the write
-    (see constant_path): depth zs + zx i, one fused loop per buffer."""
+    (see constant_path): depth zs + zx i, one fused loop per buffer.
+    (The buffers are indexed directly with unsigned columns, not through row views: a view
+    costs a reference-count update, which a span of a pixel or two feels; and an unsigned
+    index needs no wrap-around select, so the loops still vectorise.)"""
     write_color = fsi[F.ANY_COLOR_WRITE] != 0
     nbuf = draw_bufs.shape[0]
+    o = np.uintp(x0)
     if fsi[F.DEPTH_TEST] == 0:
         if write_color:
             for k in range(nbuf):
-                row = colors32[draw_bufs[k], y]
+                b = draw_bufs[k]
                 for i in range(n):
-                    row[x0 + i] = packed
+                    colors32[b, y, o + np.uintp(i)] = packed
         return
-    drow = depth[y]
     func = fsi[F.DEPTH_FUNC]
     dwrite = fsi[F.DEPTH_WRITE] != 0
     if func == F.FUNC_LESS and dwrite and write_color and nbuf == 1:
         # the common case as one loop that LLVM vectorises: the column index converted
         # from int32 (a packed conversion; int64 -> double is not), unconditional stores
         # (min() for the depth, a select for the colour: no masked stores)
-        drun = drow[x0:x0 + n]
-        crun = colors32[draw_bufs[0], y, x0:x0 + n]
+        b = draw_bufs[0]
         for i in range(n):
+            j = o + np.uintp(i)
             zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
             z = np.uint32(np.int32(zf * DEPTH_MAX + 0.5))
-            zb = drun[i]
-            c = crun[i]
-            drun[i] = min(z, zb)
-            crun[i] = packed if z < zb else c
+            zb = depth[y, j]
+            c = colors32[b, y, j]
+            depth[y, j] = min(z, zb)
+            colors32[b, y, j] = packed if z < zb else c
         return
     for i in range(n):
+        j = o + np.uintp(i)
         zf = min(1.0, max(0.0, zs + zx * i))
         z = np.uint32(zf * DEPTH_MAX + 0.5)
-        if T.compare(func, z, drow[x0 + i]):
+        if T.compare(func, z, depth[y, j]):
             if dwrite:
-                drow[x0 + i] = z
+                depth[y, j] = z
             if write_color:
                 for k in range(nbuf):
-                    colors32[draw_bufs[k], y, x0 + i] = packed
+                    colors32[draw_bufs[k], y, j] = packed
 
 
 @njit(inline="always", **_JIT)
-def shade_smooth_span(y, x0, n, zs, zx, qs, qx, affine, inv_q0, cs, cx, colors32, depth,
-                      draw_bufs, fsi):
-    """shade_span for a smooth-shaded span under the conditions of constant_path: colour
-    channel c at pixel i is (cs[c] + cx[c] i) / (qs + qx i) (a/w over 1/w, §3.5.1 eq. 3.9),
-    rounded through float32 as the general path stores it; depth test and write fused."""
-    write_color = fsi[F.ANY_COLOR_WRITE] != 0
-    nbuf = draw_bufs.shape[0]
-    test = fsi[F.DEPTH_TEST] != 0
-    func = fsi[F.DEPTH_FUNC]
-    dwrite = fsi[F.DEPTH_WRITE] != 0
-    force_alpha = fsi[F.ALPHA_BITS] == 0
-    drow = depth[y]
-    for i in range(n):
-        if test:
-            zf = min(1.0, max(0.0, zs + zx * i))
-            z = np.uint32(zf * DEPTH_MAX + 0.5)
-            if not T.compare(func, z, drow[x0 + i]):
-                continue
-            if dwrite:
-                drow[x0 + i] = z
-        if write_color:
-            w = inv_q0 if affine else 1.0 / (qs + qx * i)
-            r = B.to_unorm8(np.float32((cs[0] + cx[0] * i) * w))
-            g = B.to_unorm8(np.float32((cs[1] + cx[1] * i) * w))
-            b = B.to_unorm8(np.float32((cs[2] + cx[2] * i) * w))
-            a = 255 if force_alpha else B.to_unorm8(np.float32((cs[3] + cx[3] * i) * w))
-            packed = B.pack_rgba8(r, g, b, a)
-            for k in range(nbuf):
-                colors32[draw_bufs[k], y, x0 + i] = packed
+def span_depth(zs, zx, i):
+    """The window depth of pixel i of a span whose depth is zs + zx i, as the buffer stores
+    it (clamped to [0, 1], to 24 bits)."""
+    zf = min(1.0, max(0.0, zs + zx * i))
+    return np.uint32(zf * DEPTH_MAX + 0.5)
+
+
+@njit(inline="always", **_JIT)
+def smooth_pixel(c0, c1, c2, c3, w, force_alpha):
+    """The packed RGBA8 pixel of a smooth-shaded fragment under constant_path: the colour
+    planes' a/w values c0..c3 at the pixel times its w, rounded through float32 as the
+    general path stores them (§3.5.1, eq. 3.9)."""
+    r = B.to_unorm8(np.float32(c0 * w))
+    g = B.to_unorm8(np.float32(c1 * w))
+    b = B.to_unorm8(np.float32(c2 * w))
+    a = 255 if force_alpha else B.to_unorm8(np.float32(c3 * w))
+    return B.pack_rgba8(r, g, b, a)
 
 
 def empty_texture_arguments():

@@ -23,6 +23,7 @@ from numba import njit, prange
 
 from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
+from softgl.engine import fragment_tests as T
 from softgl.engine import inspector as INS
 from softgl.engine.framebuffer import DEPTH_MAX
 
@@ -185,7 +186,15 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     pbase = np.zeros(K + 1, np.float64)
     const_rgba = np.zeros(4, np.float32)
     cs = np.zeros(4, np.float64)            # smooth fast path: colour planes at a span start
-    cx = np.zeros(4, np.float64)
+    # the per-fragment state the fast paths read, fixed for the draw
+    depth_test = fsi[F.DEPTH_TEST] != 0
+    depth_func = fsi[F.DEPTH_FUNC]
+    depth_write = fsi[F.DEPTH_WRITE] != 0
+    write_color = fsi[F.ANY_COLOR_WRITE] != 0
+    force_alpha = fsi[F.ALPHA_BITS] == 0
+    nbuf = draw_bufs.shape[0]
+    polygon_fused = FR.constant_path(fsi, True)
+    line_fused = FR.constant_path(fsi, False)
     X = np.empty(4, np.int64)
     Y = np.empty(4, np.int64)
     vi = np.empty(4, np.int64)
@@ -356,10 +365,12 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 # (a constant colour needs no planes)
                 attribute_planes(var, back, i0, i1, i2, q0, q1, q2, dx1, dy1, dx2, dy2, inv_det,
                                  use_back, 4 if const else 0, pbase, pgrad)
-                only_depth = K == 4 and FR.constant_path(fsi, is_polygon)   # a fused span will do
+                # a fused span will do
+                only_depth = K == 4 and (polygon_fused if is_polygon else line_fused)
                 fast = const and only_depth
                 smooth_fast = only_depth and not const
-                packed = FR.pack_constant(const_rgba, fsi)
+                packed = FR.pack_constant(const_rgba[0], const_rgba[1], const_rgba[2],
+                                          const_rgba[3], force_alpha)
             n = xr - xl + 1
             # values at the centre of the span's first pixel
             ex = xl + 0.5 - fx0
@@ -370,11 +381,27 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 continue
             qs = q0 + qx * ex + qy * ey
             if smooth_fast:
+                # shade_span for a smooth span under constant_path, its loop written out here:
+                # a span is often a pixel or two, and an inlined call that takes arrays costs
+                # reference-count updates per array, which would cost more than the pixels
                 for k in range(4):
                     cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                    cx[k] = pgrad[k, 0]
-                FR.shade_smooth_span(y, xl, n, zs, zx, qs, qx, affine, inv_q0, cs, cx,
-                                     colors32, depth, draw_bufs, fsi)
+                o = np.uintp(xl)
+                for i in range(n):
+                    j = o + np.uintp(i)
+                    if depth_test:
+                        z = FR.span_depth(zs, zx, i)
+                        if not T.compare(depth_func, z, depth[y, j]):
+                            continue
+                        if depth_write:
+                            depth[y, j] = z
+                    if write_color:
+                        w = inv_q0 if affine else 1.0 / (qs + qx * i)
+                        p = FR.smooth_pixel(cs[0] + pgrad[0, 0] * i, cs[1] + pgrad[1, 0] * i,
+                                            cs[2] + pgrad[2, 0] * i, cs[3] + pgrad[3, 0] * i,
+                                            w, force_alpha)
+                        for k in range(nbuf):
+                            colors32[draw_bufs[k], y, j] = p
                 continue
             for i in range(n):           # int32 conversions vectorise (see fragment.py)
                 zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
