@@ -50,8 +50,9 @@ def test_smooth_fast_path_equals_general_path(gl, prim, perspective, depth_func)
     assert np.array_equal(fast, general)
 
 
-def _smooth_lines(gl, rng, perspective, depth, blend, flat, width):
-    gl.glClearColor(0.3, 0.1, 0.2, 0.6)
+def _fused_state(gl, perspective, depth, blend, flat):
+    """Clear, then the state the fused paths accept: GL_LESS or no depth test, the
+    over-blend or none, flat or smooth shading."""
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     _projection(gl, perspective)
     (gl.glEnable if depth else gl.glDisable)(gl.GL_DEPTH_TEST)
@@ -59,6 +60,11 @@ def _smooth_lines(gl, rng, perspective, depth, blend, flat, width):
     (gl.glEnable if blend else gl.glDisable)(gl.GL_BLEND)
     gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
     gl.glShadeModel(gl.GL_FLAT if flat else gl.GL_SMOOTH)
+
+
+def _smooth_lines(gl, rng, perspective, depth, blend, flat, width):
+    gl.glClearColor(0.3, 0.1, 0.2, 0.6)
+    _fused_state(gl, perspective, depth, blend, flat)
     gl.glEnable(gl.GL_LINE_SMOOTH)
     gl.glLineWidth(width)
     n = 120
@@ -89,4 +95,53 @@ def test_smooth_line_fused_path_equals_general_path(gl, perspective, depth, blen
     general = _smooth_lines(gl, np.random.default_rng(11), *args)
     gl.glDisable(gl.GL_ALPHA_TEST)
     assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 100      # many colours drawn
+    assert np.array_equal(fast, general)
+
+
+def _fogged_triangles(gl, rng, perspective, depth, blend, flat, fog_mode, prim):
+    gl.glClearColor(0.2, 0.3, 0.1, 0.7)
+    _fused_state(gl, perspective, depth, blend, flat)
+    if fog_mode is None:
+        gl.glDisable(gl.GL_FOG)
+    else:
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+        gl.glFogf(gl.GL_FOG_START, 2.0 if fog_mode == "GL_LINEAR" else 2.5)
+        gl.glFogf(gl.GL_FOG_END, 8.5 if fog_mode == "GL_LINEAR" else 2.5)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.8, 0.4, 0.6, 1.0))
+    mode = getattr(gl, prim)
+    n = 60 if prim == "GL_TRIANGLES" else 150
+    per = 3 if prim == "GL_TRIANGLES" else 2
+    pos = np.c_[rng.uniform(-3, 3, (n * per, 2)), rng.uniform(-9, -1.5, (n * per, 1))]
+    col = rng.uniform(0, 1, (n * per, 4))
+    gl.glBegin(mode)
+    for p, c in zip(pos, col):
+        gl.glColor4f(*c)
+        gl.glVertex3f(*p)
+    gl.glEnd()
+    gl.glDisable(gl.GL_FOG)
+    data = gl.glReadPixels(0, 0, 64, 64, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data, np.uint8).reshape(64, 64, 4).copy()
+
+
+@pytest.mark.parametrize("perspective", [False, True])
+@pytest.mark.parametrize("depth,blend", [(True, True), (False, True), (True, False)])
+@pytest.mark.parametrize("flat", [False, True])
+@pytest.mark.parametrize("fog_mode,prim", [("GL_LINEAR", "GL_TRIANGLES"),
+                                           ("GL_LINEAR", "GL_LINES"),
+                                           ("GL_LINEAR_EMPTY", "GL_TRIANGLES"),
+                                           (None, "GL_TRIANGLES")])
+def test_fog_blend_fused_path_equals_general_path(gl, perspective, depth, blend, flat,
+                                                  fog_mode, prim):
+    """Triangles and thin lines with linear fog (GL_LINEAR_EMPTY: start = end) and/or the
+    over-blend (and a GL_LESS depth test or none) take the rasterizer's fused loop
+    (fragment.fog_blend_path); the general fragment path must give the same bytes, alpha
+    included."""
+    args = (perspective, depth, blend, flat, fog_mode, prim)
+    fast = _fogged_triangles(gl, np.random.default_rng(5), *args)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_ALWAYS, 0.0)
+    general = _fogged_triangles(gl, np.random.default_rng(5), *args)
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 15       # many colours drawn
     assert np.array_equal(fast, general)

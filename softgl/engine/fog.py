@@ -42,31 +42,46 @@ def fog_factor(mode, c, density, start, end):
     return min(1.0, max(0.0, f))
 
 
+@njit(inline="always", **_JIT)
+def linear_terms(start, end):
+    """Mesa's linear fog as f = |c| slope + bias in float32 (see the docstring)."""
+    one = np.float32(1.0)
+    if end == start:
+        return one, np.float32(-end)                   # f = c - end
+    scale = np.float32(one / (end - start))
+    return np.float32(-1.0) * scale, np.float32(end * scale)
+
+
+@njit(inline="always", **_JIT)
+def fogged(mode, c, r, g, b, slope, bias, density, start, end, fr, fg, fb):
+    """One fragment's red, green and blue after fog with coordinate c (float32 in, float32
+    out).  Linear fog (mode 0) is one float32 multiply-add and two selects, without calls,
+    so that loops over it vectorise; slope 0 and bias 1 leave the colour as it is."""
+    one = np.float32(1.0)
+    zero = np.float32(0.0)
+    if mode == 0:
+        f = min(one, max(zero, abs(c) * slope + bias))
+        h = one - f
+        return f * r + h * fr, f * g + h * fg, f * b + h * fb
+    f = fog_factor(mode, abs(c), density, start, end)
+    return (np.float32(f * r + (1.0 - f) * fr), np.float32(f * g + (1.0 - f) * fg),
+            np.float32(f * b + (1.0 - f) * fb))
+
+
 @njit(**_JIT)
 def apply_fog(n, rgba, fogcoord, fsi, fsf):
     mode = fsi[F.FOG_MODE]
     density, start, end = fsf[F.FOG_DENSITY], fsf[F.FOG_START], fsf[F.FOG_END]
     fr, fg, fb = fsf[F.FOG_COLOR], fsf[F.FOG_COLOR + 1], fsf[F.FOG_COLOR + 2]
-    one = np.float32(1.0)
-    zero = np.float32(0.0)
+    slope, bias = linear_terms(start, end)
     if mode == 0:
-        # linear fog as Mesa evaluates it, one multiply-add per fragment in float32, in a
-        # loop without calls or int64 values, which LLVM vectorises
-        if end == start:
-            scale, bias, sign = one, -end, one         # f = c - end (see the docstring)
-        else:
-            scale = np.float32(one / (end - start))
-            bias, sign = np.float32(end * scale), np.float32(-1.0)
+        # (its own loop with the mode a constant: LLVM vectorises it)
         for i in range(n):
-            f = abs(fogcoord[i]) * (sign * scale) + bias
-            f = min(one, max(zero, f))
-            g = one - f
-            rgba[0, i] = f * rgba[0, i] + g * fr
-            rgba[1, i] = f * rgba[1, i] + g * fg
-            rgba[2, i] = f * rgba[2, i] + g * fb
+            rgba[0, i], rgba[1, i], rgba[2, i] = fogged(0, fogcoord[i], rgba[0, i], rgba[1, i],
+                                                        rgba[2, i], slope, bias, density,
+                                                        start, end, fr, fg, fb)
         return
     for i in range(n):
-        f = fog_factor(mode, abs(fogcoord[i]), density, start, end)
-        rgba[0, i] = f * rgba[0, i] + (1.0 - f) * fr
-        rgba[1, i] = f * rgba[1, i] + (1.0 - f) * fg
-        rgba[2, i] = f * rgba[2, i] + (1.0 - f) * fb
+        rgba[0, i], rgba[1, i], rgba[2, i] = fogged(mode, fogcoord[i], rgba[0, i], rgba[1, i],
+                                                    rgba[2, i], slope, bias, density, start,
+                                                    end, fr, fg, fb)

@@ -150,7 +150,13 @@ def no_fragment_shading(fsi):
     """No stage between rasterization and the tests changes a fragment's colour (texturing,
     colour sum, fog, Phong shading), no occlusion query counts it and no pixel is watched
     (engine/inspector.py): the condition of the rasterizers' fused spans."""
-    return (fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0 and fsi[F.FOG] == 0
+    return fsi[F.FOG] == 0 and no_shading_but_fog(fsi)
+
+
+@njit(inline="always", **_JIT)
+def no_shading_but_fog(fsi):
+    """no_fragment_shading, fog allowed."""
+    return (fsi[F.TEXTURE_UNITS_ON] == 0 and fsi[F.COLOR_SUM] == 0
             and fsi[F.PHONG_SLOT] == 0 and fsi[F.SAMPLE_COUNTER] == 0
             and fsi.shape[0] <= F.FSI_SIZE)
 
@@ -168,11 +174,56 @@ def coverage_path(fsi, nbuf):
     """True when an antialiased (coverage-carrying) primitive needs no per-fragment work
     but the coverage, a GL_LESS depth test and the over-blend or a plain write into one
     buffer (the rasterizer's loop and fused_fragment then do the whole pipeline)."""
-    return (nbuf == 1 and no_fragment_shading(fsi)
+    return fsi[F.FOG] == 0 and fused_tests_and_write(fsi, nbuf)
+
+
+@njit(inline="always", **_JIT)
+def fog_blend_path(fsi, nbuf, is_polygon):
+    """True when a primitive needs no per-fragment work but linear fog, a GL_LESS depth
+    test and the over-blend or a plain write into one buffer (the rasterizer's fused loop
+    over shaded_color and fused_fragment then does the whole pipeline; exponential fog
+    calls exp(), which would keep that loop from vectorising)."""
+    return (fused_tests_and_write(fsi, nbuf) and (fsi[F.FOG] == 0 or fsi[F.FOG_MODE] == 0)
+            and not (is_polygon and fsi[F.POLYGON_STIPPLE]))
+
+
+@njit(inline="always", **_JIT)
+def fused_tests_and_write(fsi, nbuf):
+    """The conditions the fused paths share: nothing but fog changes a fragment's colour,
+    no alpha or stencil test, depth test off or GL_LESS, the over-blend or a plain write,
+    one draw buffer."""
+    return (nbuf == 1 and no_shading_but_fog(fsi)
             and fsi[F.ALPHA_TEST] == 0 and fsi[F.STENCIL_TEST] == 0
             and fsi[F.ANY_COLOR_WRITE] != 0
             and (fsi[F.SIMPLE_WRITE] != 0 or B.is_over_blend(fsi))
             and (fsi[F.DEPTH_TEST] == 0 or fsi[F.DEPTH_FUNC] == F.FUNC_LESS))
+
+
+@njit(inline="always", **_JIT)
+def fog_terms(fsi, fsf):
+    """The linear fog shaded_color applies: (slope, bias, fog colour); with fog off a fog
+    that leaves every colour as it is (f = 1)."""
+    z = np.float32(0.0)
+    if fsi[F.FOG] == 0:
+        return z, np.float32(1.0), z, z, z
+    slope, bias = FOG.linear_terms(fsf[F.FOG_START], fsf[F.FOG_END])
+    return slope, bias, fsf[F.FOG_COLOR], fsf[F.FOG_COLOR + 1], fsf[F.FOG_COLOR + 2]
+
+
+@njit(inline="always", **_JIT)
+def shaded_color(const, cr, cg, cb, ca, pr, pg, pb, pa, pf, w, fog):
+    """A fragment's float32 colour after fog under fog_blend_path: the flat colour cr.. if
+    const, else the colour planes' a/w values pr.. times w; pf w is the fog coordinate;
+    fog: fog_terms.  The same float32 values the general path computes, as a value
+    function for the rasterizer's fused loop."""
+    r = cr if const else np.float32(pr * w)
+    g = cg if const else np.float32(pg * w)
+    b = cb if const else np.float32(pb * w)
+    a = ca if const else np.float32(pa * w)
+    slope, bias, fr, fg, fb = fog
+    z = np.float32(0.0)
+    r, g, b = FOG.fogged(0, np.float32(pf * w), r, g, b, slope, bias, z, z, z, fr, fg, fb)
+    return r, g, b, a
 
 
 @njit(inline="always", **_JIT)
@@ -247,7 +298,7 @@ def span_depth(zs, zx, i):
     """The window depth of pixel i of a span whose depth is zs + zx i, as the buffer stores
     it (clamped to [0, 1], to 24 bits)."""
     zf = min(1.0, max(0.0, zs + zx * i))
-    return np.uint32(zf * DEPTH_MAX + 0.5)
+    return np.uint32(np.int32(zf * DEPTH_MAX + 0.5))     # (through int32: it vectorises)
 
 
 @njit(inline="always", **_JIT)

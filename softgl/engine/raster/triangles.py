@@ -21,6 +21,7 @@ number of threads.
 import numpy as np
 from numba import njit, prange
 
+from softgl.engine import blend as BL
 from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
 from softgl.engine import fragment_tests as T
@@ -185,7 +186,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     pgrad = np.zeros((K + 1, 2), np.float64)
     pbase = np.zeros(K + 1, np.float64)
     const_rgba = np.zeros(4, np.float32)
-    cs = np.zeros(4, np.float64)            # smooth fast path: colour planes at a span start
+    cs = np.zeros(max(K, 5), np.float64)    # fused paths: colour (and fog) planes at a span start
     # the per-fragment state the fast paths read, fixed for the draw
     depth_test = fsi[F.DEPTH_TEST] != 0
     depth_func = fsi[F.DEPTH_FUNC]
@@ -195,6 +196,15 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     nbuf = draw_bufs.shape[0]
     polygon_fused = FR.constant_path(fsi, True)
     line_fused = FR.constant_path(fsi, False)
+    # fog and blending fused too (fog_blend_path): the varyings are the colour and the fog
+    # coordinate (slot 4) only
+    fog_on = fsi[F.FOG] != 0
+    blend_k = 4 + (1 if fog_on else 0)
+    blend_varyings = K == blend_k and (not fog_on or fsi[F.FOG_SLOT] == 4)
+    polygon_blend = blend_varyings and FR.fog_blend_path(fsi, nbuf, True)
+    line_blend = blend_varyings and FR.fog_blend_path(fsi, nbuf, False)
+    over = BL.is_over_blend(fsi)
+    fog = FR.fog_terms(fsi, fsf)
     X = np.empty(4, np.int64)
     Y = np.empty(4, np.int64)
     vi = np.empty(4, np.int64)
@@ -369,6 +379,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 only_depth = K == 4 and (polygon_fused if is_polygon else line_fused)
                 fast = const and only_depth
                 smooth_fast = only_depth and not const
+                fog_blend = not only_depth and (polygon_blend if is_polygon else line_blend)
                 packed = FR.pack_constant(const_rgba[0], const_rgba[1], const_rgba[2],
                                           const_rgba[3], force_alpha)
             n = xr - xl + 1
@@ -402,6 +413,51 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                                             w, force_alpha)
                         for k in range(nbuf):
                             colors32[draw_bufs[k], y, j] = p
+                continue
+            if fog_blend:
+                # shade_span under fog_blend_path, fused in one loop that LLVM vectorises
+                # (value functions only; unconditional stores; the index through int32)
+                for k in range(blend_k):
+                    cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                c0, c1, c2, c3 = cs[0], cs[1], cs[2], cs[3]
+                d0, d1, d2, d3 = pgrad[0, 0], pgrad[1, 0], pgrad[2, 0], pgrad[3, 0]
+                f0 = cs[4] if fog_on else 0.0
+                fd = pgrad[4, 0] if fog_on else 0.0
+                kr, kg, kb, ka = const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3]
+                o = np.uintp(xl)
+                b0 = draw_bufs[0]
+                # a flat colour under a fog coordinate constant along the span (a face
+                # parallel to the screen, or no fog) is one colour: computed once, the loop
+                # is then the depth test and the blend alone
+                uniform = const and fd == 0.0 and affine
+                ur, ug, ub, ua = FR.shaded_color(const, kr, kg, kb, ka, c0, c1, c2, c3, f0,
+                                                 inv_q0, fog)
+                # (two loops: LLVM does not take the test on uniform out of one)
+                if uniform:
+                    for i in range(n):
+                        j = o + np.uintp(i)
+                        z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
+                        zb = depth[y, j]
+                        live = z < zb or not depth_test
+                        depth[y, j] = min(z, zb) if (depth_test and depth_write) else zb
+                        colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], ur, ug, ub, ua,
+                                                               live, over, force_alpha)
+                    continue
+                for i in range(n):
+                    j = o + np.uintp(i)
+                    fi = np.float64(np.int32(i))
+                    w = inv_q0 if affine else 1.0 / (qs + qx * fi)
+                    sr, sg, sb, sa = FR.shaded_color(const, kr, kg, kb, ka, c0 + d0 * fi,
+                                                     c1 + d1 * fi, c2 + d2 * fi, c3 + d3 * fi,
+                                                     f0 + fd * fi, w, fog)
+                    # (with the depth test off the depth is read and written back, which
+                    # costs less than a branch that would keep the loop scalar)
+                    z = FR.span_depth(zs, zx, fi)
+                    zb = depth[y, j]
+                    live = z < zb or not depth_test
+                    depth[y, j] = min(z, zb) if (depth_test and depth_write) else zb
+                    colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], sr, sg, sb, sa,
+                                                           live, over, force_alpha)
                 continue
             for i in range(n):           # int32 conversions vectorise (see fragment.py)
                 zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
