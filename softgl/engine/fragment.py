@@ -228,9 +228,9 @@ def shaded_color(const, cr, cg, cb, ca, pr, pg, pb, pa, pf, w, fog):
 
 @njit(inline="always", **_JIT)
 def fused_fragment(d, r, g, b, a, live, over, force_alpha):
-    """shade_span's blend-or-write for one fragment under coverage_path: the packed pixel d
-    and the fragment's float32 colour (alpha already times coverage) -> the new pixel (d
-    itself unless live).  A value function without branches: the caller loads and stores
+    """shade_span's blend-or-write for one fragment under coverage_path or fog_blend_path:
+    the packed pixel d and the fragment's float32 colour (alpha already times coverage)
+    -> the new pixel (d itself unless live).  A value function without branches: the caller loads and stores
     in its own loop, which LLVM then vectorises (it does not through array accesses in
     inlined functions, nor with conditional stores)."""
     sa = B.to_unorm8(a)
