@@ -18,6 +18,17 @@ def _projection(gl, perspective):
     gl.glLoadIdentity()
 
 
+def _fast_and_general(gl, draw):
+    """The image draw() gives on the fast path, and with the general fragment path forced
+    (an alpha test that passes everything)."""
+    fast = draw()
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_ALWAYS, 0.0)
+    general = draw()
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    return fast, general
+
+
 def _scene(gl, rng, mode, perspective, depth_func):
     gl.glClearColor(0.1, 0.2, 0.3, 1.0)
     gl.glClearDepth(0.0 if depth_func == gl.GL_GREATER else 1.0)
@@ -42,10 +53,8 @@ def _scene(gl, rng, mode, perspective, depth_func):
 @pytest.mark.parametrize("depth_func", ["GL_LESS", "GL_LEQUAL", "GL_GREATER"])
 def test_smooth_fast_path_equals_general_path(gl, prim, perspective, depth_func):
     mode, func = getattr(gl, prim), getattr(gl, depth_func)
-    fast = _scene(gl, np.random.default_rng(7), mode, perspective, func)
-    gl.glEnable(gl.GL_ALPHA_TEST)
-    gl.glAlphaFunc(gl.GL_ALWAYS, 0.0)
-    general = _scene(gl, np.random.default_rng(7), mode, perspective, func)
+    fast, general = _fast_and_general(
+        gl, lambda: _scene(gl, np.random.default_rng(7), mode, perspective, func))
     assert len(np.unique(fast.reshape(-1, 3), axis=0)) > 100      # many colours drawn
     assert np.array_equal(fast, general)
 
@@ -89,11 +98,8 @@ def test_smooth_line_fused_path_equals_general_path(gl, perspective, depth, blen
     write take antialias.fused_line_span; the general fragment path (forced by an alpha
     test that passes everything) must give the same bytes, alpha included."""
     args = (perspective, depth, blend, flat, width)
-    fast = _smooth_lines(gl, np.random.default_rng(11), *args)
-    gl.glEnable(gl.GL_ALPHA_TEST)
-    gl.glAlphaFunc(gl.GL_ALWAYS, 0.0)
-    general = _smooth_lines(gl, np.random.default_rng(11), *args)
-    gl.glDisable(gl.GL_ALPHA_TEST)
+    fast, general = _fast_and_general(
+        gl, lambda: _smooth_lines(gl, np.random.default_rng(11), *args))
     assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 100      # many colours drawn
     assert np.array_equal(fast, general)
 
@@ -138,10 +144,7 @@ def test_fog_blend_fused_path_equals_general_path(gl, perspective, depth, blend,
     (fragment.fog_blend_path); the general fragment path must give the same bytes, alpha
     included."""
     args = (perspective, depth, blend, flat, fog_mode, prim)
-    fast = _fogged_triangles(gl, np.random.default_rng(5), *args)
-    gl.glEnable(gl.GL_ALPHA_TEST)
-    gl.glAlphaFunc(gl.GL_ALWAYS, 0.0)
-    general = _fogged_triangles(gl, np.random.default_rng(5), *args)
-    gl.glDisable(gl.GL_ALPHA_TEST)
+    fast, general = _fast_and_general(
+        gl, lambda: _fogged_triangles(gl, np.random.default_rng(5), *args))
     assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 15       # many colours drawn
     assert np.array_equal(fast, general)

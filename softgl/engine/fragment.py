@@ -230,9 +230,9 @@ def shaded_color(const, cr, cg, cb, ca, pr, pg, pb, pa, pf, w, fog):
 def fused_fragment(d, r, g, b, a, live, over, force_alpha):
     """shade_span's blend-or-write for one fragment under coverage_path or fog_blend_path:
     the packed pixel d and the fragment's float32 colour (alpha already times coverage)
-    -> the new pixel (d itself unless live).  A value function without branches: the caller loads and stores
-    in its own loop, which LLVM then vectorises (it does not through array accesses in
-    inlined functions, nor with conditional stores)."""
+    -> the new pixel (d itself unless live).  A value function without branches: the
+    caller loads and stores in its own loop, which LLVM then vectorises (it does not
+    through array accesses in inlined functions, nor with conditional stores)."""
     sa = B.to_unorm8(a)
     r8, g8, b8 = B.to_unorm8(r), B.to_unorm8(g), B.to_unorm8(b)
     blended = B.over_pixel(B.I32(d), r8, g8, b8, sa, force_alpha)
@@ -299,6 +299,15 @@ def span_depth(zs, zx, i):
     it (clamped to [0, 1], to 24 bits)."""
     zf = min(1.0, max(0.0, zs + zx * i))
     return np.uint32(np.int32(zf * DEPTH_MAX + 0.5))     # (through int32: it vectorises)
+
+
+@njit(inline="always", **_JIT)
+def fused_depth(z, zb, depth_test, depth_write):
+    """The GL_LESS depth test of the fused loops without branches: (whether the fragment
+    passes, the depth to store back).  With the test off every fragment passes and the
+    buffer keeps its value (read and written back: cheaper than a branch that would keep
+    the loop scalar)."""
+    return z < zb or not depth_test, (min(z, zb) if (depth_test and depth_write) else zb)
 
 
 @njit(inline="always", **_JIT)

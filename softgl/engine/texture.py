@@ -334,9 +334,8 @@ def _address(s, t, W, H, org, li, modes, has_t):
     address of its first corner, the row stride, and the upper-tap weights along s and t.
     Without a t axis (has_t 0) t adds index 0 and weight 0; it is computed all the same,
     as a branch would keep the loop from vectorizing."""
-    rep_s, mir_s, bord_s, rep_t, mir_t, bord_t = modes[0], modes[1], modes[2], modes[3], modes[4], modes[5]
-    i0, ws = _wrap(s, W, li, rep_s, mir_s, bord_s)
-    j0, wt = _wrap(t, H, li, rep_t, mir_t, bord_t)
+    i0, ws = _wrap(s, W, li, modes[0], modes[1], modes[2])
+    j0, wt = _wrap(t, H, li, modes[3], modes[4], modes[5])
     i32 = np.int32
     row = i32(W + i32(3))
     return i32(i32(org + i0) + i32(i32(j0 * has_t) * row)), row, ws, wt * np.float32(has_t)
@@ -462,22 +461,26 @@ def _weight8(w):
 
 
 @njit(inline="always", **_JIT)
-def _channels(rb, ga, k):
-    """The four channels of a filtered texel (R | B << 16, G | A << 16), times k."""
+def _accumulated(rb, ga, k, p0, p1, p2, p3, first):
+    """The four channels of a filtered texel (R | B << 16, G | A << 16) times the weight k,
+    added to the previous sums p0..p3 (unless first: nothing sampled yet).  (Values in and
+    out: the loops load and store themselves, which lets LLVM vectorize them.)"""
     m8 = np.uint32(255)
     s16 = np.uint32(16)
-    return (np.float32(np.int32(rb & m8)) * k, np.float32(np.int32(ga & m8)) * k,
-            np.float32(np.int32((rb >> s16) & m8)) * k, np.float32(np.int32((ga >> s16) & m8)) * k)
+    zero = np.float32(0.0)
+    # (through int32: AVX2 converts signed 32-bit lanes only)
+    c0 = np.float32(np.int32(rb & m8)) * k
+    c1 = np.float32(np.int32(ga & m8)) * k
+    c2 = np.float32(np.int32((rb >> s16) & m8)) * k
+    c3 = np.float32(np.int32((ga >> s16) & m8)) * k
+    return (c0 + (zero if first else p0), c1 + (zero if first else p1),
+            c2 + (zero if first else p2), c3 + (zero if first else p3))
 
 
 @njit(inline="always", **_JIT)
 def _weight(lw_i, lw_row, k0):
+    """The weight of a sample times 1/255: lw_i (per fragment) if lw_row, else k0."""
     return lw_i * INV255 if lw_row else k0
-
-
-@njit(inline="always", **_JIT)
-def _added(c, prev, first):
-    return c + (np.float32(0.0) if first else prev)
 
 
 @njit(**_JIT)
@@ -495,35 +498,25 @@ def _accumulate_color(n, tx, ncorner, fs, res, u, lw_row, lw, first):
     if ncorner == 1:
         for i in range(n):
             t0 = tx[0, i]
-            c0, c1, c2, c3 = _channels(t0 & m, (t0 >> e) & m, _weight(lws[i], lw_row, k0))
-            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
-            r0[i] = _added(c0, p0, first)
-            r1[i] = _added(c1, p1, first)
-            r2[i] = _added(c2, p2, first)
-            r3[i] = _added(c3, p3, first)
+            wk = _weight(lws[i], lw_row, k0)
+            r0[i], r1[i], r2[i], r3[i] = _accumulated(t0 & m, (t0 >> e) & m, wk, r0[i], r1[i],
+                                                      r2[i], r3[i], first)
     elif ncorner == 2:
         for i in range(n):
             t0 = tx[0, i]
             t1 = tx[1, i]
             wx = _weight8(ws[i])
-            c0, c1, c2, c3 = _channels(_lerp2(t0 & m, t1 & m, wx),
-                                       _lerp2((t0 >> e) & m, (t1 >> e) & m, wx),
-                                       _weight(lws[i], lw_row, k0))
-            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
-            r0[i] = _added(c0, p0, first)
-            r1[i] = _added(c1, p1, first)
-            r2[i] = _added(c2, p2, first)
-            r3[i] = _added(c3, p3, first)
+            rb, ga = _lerp2(t0 & m, t1 & m, wx), _lerp2((t0 >> e) & m, (t1 >> e) & m, wx)
+            wk = _weight(lws[i], lw_row, k0)
+            r0[i], r1[i], r2[i], r3[i] = _accumulated(rb, ga, wk, r0[i], r1[i], r2[i], r3[i],
+                                                      first)
     elif ncorner == 4:
         for i in range(n):
             rb, ga = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], _weight8(ws[i]),
                              _weight8(wt[i]))
-            c0, c1, c2, c3 = _channels(rb, ga, _weight(lws[i], lw_row, k0))
-            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
-            r0[i] = _added(c0, p0, first)
-            r1[i] = _added(c1, p1, first)
-            r2[i] = _added(c2, p2, first)
-            r3[i] = _added(c3, p3, first)
+            wk = _weight(lws[i], lw_row, k0)
+            r0[i], r1[i], r2[i], r3[i] = _accumulated(rb, ga, wk, r0[i], r1[i], r2[i], r3[i],
+                                                      first)
     else:
         for i in range(n):
             wx = _weight8(ws[i])
@@ -531,14 +524,10 @@ def _accumulate_color(n, tx, ncorner, fs, res, u, lw_row, lw, first):
             rb1, ga1 = _bilerp(tx[0, i], tx[1, i], tx[2, i], tx[3, i], wx, wy)
             rb2, ga2 = _bilerp(tx[4, i], tx[5, i], tx[6, i], tx[7, i], wx, wy)
             wz = _weight8(wr[i])
-            c0, c1, c2, c3 = _channels(_lerp2(rb1, rb2, wz), _lerp2(ga1, ga2, wz),
-                                       _weight(lws[i], lw_row, k0))
-            p0, p1, p2, p3 = r0[i], r1[i], r2[i], r3[i]
-            r0[i] = _added(c0, p0, first)
-            r1[i] = _added(c1, p1, first)
-            r2[i] = _added(c2, p2, first)
-            r3[i] = _added(c3, p3, first)
-
+            rb, ga = _lerp2(rb1, rb2, wz), _lerp2(ga1, ga2, wz)
+            wk = _weight(lws[i], lw_row, k0)
+            r0[i], r1[i], r2[i], r3[i] = _accumulated(rb, ga, wk, r0[i], r1[i], r2[i], r3[i],
+                                                      first)
 
 @njit(inline="always", **_JIT)
 def _compare(func, r, dt):

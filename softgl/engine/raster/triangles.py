@@ -437,9 +437,8 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                     for i in range(n):
                         j = o + np.uintp(i)
                         z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
-                        zb = depth[y, j]
-                        live = z < zb or not depth_test
-                        depth[y, j] = min(z, zb) if (depth_test and depth_write) else zb
+                        live, depth[y, j] = FR.fused_depth(z, depth[y, j], depth_test,
+                                                           depth_write)
                         colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], ur, ug, ub, ua,
                                                                live, over, force_alpha)
                     continue
@@ -450,12 +449,8 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                     sr, sg, sb, sa = FR.shaded_color(const, kr, kg, kb, ka, c0 + d0 * fi,
                                                      c1 + d1 * fi, c2 + d2 * fi, c3 + d3 * fi,
                                                      f0 + fd * fi, w, fog)
-                    # (with the depth test off the depth is read and written back, which
-                    # costs less than a branch that would keep the loop scalar)
                     z = FR.span_depth(zs, zx, fi)
-                    zb = depth[y, j]
-                    live = z < zb or not depth_test
-                    depth[y, j] = min(z, zb) if (depth_test and depth_write) else zb
+                    live, depth[y, j] = FR.fused_depth(z, depth[y, j], depth_test, depth_write)
                     colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], sr, sg, sb, sa,
                                                            live, over, force_alpha)
                 continue
