@@ -4,6 +4,7 @@ buffer contents with and without destination alpha; every other setting still ta
 general path."""
 import numpy as np
 import pytest
+from numba import njit
 
 from softgl.engine import blend as B
 from softgl.engine import fragment_state as F
@@ -80,3 +81,39 @@ def test_other_settings_take_the_general_path(setting):
     over = row.copy()
     B.blend_over(packed(over), 0, W, rgba, mask.copy(), False)
     assert not np.array_equal(over, expected)          # the setting matters
+
+
+@njit(cache=False)
+def _over_pixel_mismatches():
+    """over_pixel against the per-channel blend equation (ADD of x sa and y (255 - sa),
+    saturated) for every source value x, destination value y and source alpha sa, each
+    channel of the pixel carrying them; returns the number of differing pixels."""
+    bad = 0
+    for x in range(256):
+        for y in range(256):
+            d = np.uint32(y | (y << 8) | (y << 16) | (y << 24))
+            for sa in range(256):
+                p = B.over_pixel(d, x, x, x, sa, False)
+                c = B.blend_equation(0, x, sa, y, 255 - sa)
+                a = B.blend_equation(0, sa, sa, y, 255 - sa)
+                if p != np.uint32(c | (c << 8) | (c << 16) | (a << 24)):
+                    bad += 1
+    return bad
+
+
+@njit(cache=False)
+def _pair_mismatches():
+    bad = 0
+    for x in range(256):
+        for y in range(256):
+            p = B.mul_unorm8_pair(np.uint32(x | ((255 - x) << 16)), y)
+            if (p & 0xFFFF) != B.mul_unorm8(x, y) or (p >> 16) != B.mul_unorm8(255 - x, y):
+                bad += 1
+    return bad
+
+
+def test_over_pixel_two_channels_per_lane_is_exact():
+    """The packed arithmetic of over_pixel (two channels per 32-bit lane, no saturation)
+    equals the channel-wise blend for all 2^24 combinations."""
+    assert _pair_mismatches() == 0
+    assert _over_pixel_mismatches() == 0

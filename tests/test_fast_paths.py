@@ -148,3 +148,39 @@ def test_fog_blend_fused_path_equals_general_path(gl, perspective, depth, blend,
         gl, lambda: _fogged_triangles(gl, np.random.default_rng(5), *args))
     assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 15       # many colours drawn
     assert np.array_equal(fast, general)
+
+
+def _screen_parallel_triangles(gl, rng, perspective, blend, fog):
+    """Flat triangles each at one eye depth (faces parallel to the screen: the span's depth,
+    and under fog its fog coordinate, are constant), several sharing a depth (GL_LESS ties)."""
+    gl.glClearColor(0.2, 0.3, 0.1, 0.7)
+    _fused_state(gl, perspective, True, blend, True)
+    (gl.glEnable if fog else gl.glDisable)(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 2.0)
+    gl.glFogf(gl.GL_FOG_END, 8.5)
+    gl.glFogfv(gl.GL_FOG_COLOR, (0.8, 0.4, 0.6, 1.0))
+    n = 60
+    depths = rng.choice(np.linspace(-9, -1.5, 12), n)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for k in range(n):
+        gl.glColor4f(*rng.uniform(0, 1, 4))
+        for p in rng.uniform(-3, 3, (3, 2)):
+            gl.glVertex3f(p[0], p[1], depths[k])
+    gl.glEnd()
+    gl.glDisable(gl.GL_FOG)
+    data = gl.glReadPixels(0, 0, 64, 64, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data, np.uint8).reshape(64, 64, 4).copy()
+
+
+@pytest.mark.parametrize("perspective", [False, True])
+@pytest.mark.parametrize("blend,fog", [(False, False), (True, False), (False, True),
+                                       (True, True)])
+def test_screen_parallel_faces_equal_general_path(gl, perspective, blend, fog):
+    """Faces parallel to the screen take the fused loops' constant-depth variants (the plain
+    flat fill, and the fog/blend loop); the general fragment path gives the same bytes."""
+    fast, general = _fast_and_general(
+        gl, lambda: _screen_parallel_triangles(gl, np.random.default_rng(3), perspective,
+                                               blend, fog))
+    assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 8        # many colours drawn
+    assert np.array_equal(fast, general)

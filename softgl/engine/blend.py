@@ -185,17 +185,36 @@ def is_over_blend(fsi):
             and fsi[F.BLEND_EQ_RGB] == _FUNC_ADD and fsi[F.BLEND_EQ_A] == _FUNC_ADD)
 
 
+U32 = np.uint32
+_LOW_BYTES = U32(0x00FF00FF)     # channels 0 and 2 of a packed pixel, one per 16-bit half
+
+
+@njit(inline="always", **_JIT)
+def mul_unorm8_pair(pair, y):
+    """mul_unorm8 of two 8-bit values at once: pair holds them in the low bytes of its
+    16-bit halves (x0 | x1 << 16), the result likewise.  No half carries into the other:
+    x y <= 65025, and with (t >> 8) and 128 added at most 65407."""
+    t = U32(pair * U32(y))
+    t = U32(U32(t + U32(U32(t >> 8) & _LOW_BYTES)) + U32(0x00800080))
+    return U32(U32(t >> 8) & _LOW_BYTES)
+
+
 @njit(inline="always", **_JIT)
 def over_pixel(d, r, g, b, sa, force_alpha):
     """One pixel of the over-blend (is_over_blend): the packed destination d and the unorm8
-    source colour r, g, b, sa -> the packed result, in blend_logic_write_general's integer
-    arithmetic without branches (32-bit lanes throughout)."""
-    fd = I32(255 - sa)
-    r = min(I32(255), I32(mul_unorm8(r, sa) + mul_unorm8(I32(d & 0xFF), fd)))
-    g = min(I32(255), I32(mul_unorm8(g, sa) + mul_unorm8(I32(I32(d >> 8) & 0xFF), fd)))
-    b = min(I32(255), I32(mul_unorm8(b, sa) + mul_unorm8(I32(I32(d >> 16) & 0xFF), fd)))
-    a = min(I32(255), I32(mul_unorm8(sa, sa) + mul_unorm8(I32(I32(d >> 24) & 0xFF), fd)))
-    return pack_rgba8(r, g, b, I32(255) if force_alpha else a)
+    source colour r, g, b, sa -> the packed uint32 result, blend_logic_write_general's
+    integer arithmetic without branches, two channels per 32-bit lane (red with blue,
+    green with alpha).  The sum needs no saturation: x sa / 255 + y (255 - sa) / 255 in
+    this rounding never exceeds 255 (checked for every x, y, sa in tests/test_blend.py),
+    so no half carries into the next."""
+    fd = U32(255 - sa)
+    dst = U32(d)
+    rb = U32(mul_unorm8_pair(U32(U32(r) | U32(U32(b) << 16)), sa)
+             + mul_unorm8_pair(U32(dst & _LOW_BYTES), fd))
+    ga = U32(mul_unorm8_pair(U32(U32(g) | U32(U32(sa) << 16)), sa)
+             + mul_unorm8_pair(U32(U32(dst >> 8) & _LOW_BYTES), fd))
+    p = U32(rb | U32(ga << 8))
+    return U32(p | U32(0xFF000000)) if force_alpha else p
 
 
 @njit(**_JIT)
@@ -203,10 +222,10 @@ def blend_over(row32, x0, n, rgba, mask, force_alpha):
     """blend_logic_write_general for is_over_blend, as a loop that LLVM vectorises."""
     run = row32[x0:x0 + n]
     for i in range(n):
-        d = I32(run[i])
+        d = run[i]
         p = np.uint32(over_pixel(d, to_unorm8(rgba[0, i]), to_unorm8(rgba[1, i]),
                                  to_unorm8(rgba[2, i]), to_unorm8(rgba[3, i]), force_alpha))
-        run[i] = p if mask[i] != 0 else np.uint32(d)
+        run[i] = p if mask[i] != 0 else d
 
 
 @njit(**_JIT)

@@ -235,10 +235,10 @@ def fused_fragment(d, r, g, b, a, live, over, force_alpha):
     through array accesses in inlined functions, nor with conditional stores)."""
     sa = B.to_unorm8(a)
     r8, g8, b8 = B.to_unorm8(r), B.to_unorm8(g), B.to_unorm8(b)
-    blended = B.over_pixel(B.I32(d), r8, g8, b8, sa, force_alpha)
-    written = B.pack_rgba8(r8, g8, b8, B.I32(255) if force_alpha else sa)
+    blended = B.over_pixel(d, r8, g8, b8, sa, force_alpha)
+    written = np.uint32(B.pack_rgba8(r8, g8, b8, B.I32(255) if force_alpha else sa))
     p = blended if over else written
-    return np.uint32(p) if live else d
+    return p if live else d
 
 
 @njit(inline="always", **_JIT)
@@ -272,10 +272,20 @@ def shade_constant_span(y, x0, n, zs, zx, packed, colors32, depth, draw_bufs, fs
         # from int32 (a packed conversion; int64 -> double is not), unconditional stores
         # (min() for the depth, a select for the colour: no masked stores)
         b = draw_bufs[0]
+        if zx == 0.0:
+            # a depth constant along the span (a face parallel to the screen): converted
+            # once; the conversion per pixel costs more than the rest of the loop
+            z = span_depth(zs, 0.0, 0.0)
+            for i in range(n):
+                j = o + np.uintp(i)
+                zb = depth[y, j]
+                c = colors32[b, y, j]
+                depth[y, j] = min(z, zb)
+                colors32[b, y, j] = packed if z < zb else c
+            return
         for i in range(n):
             j = o + np.uintp(i)
-            zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
-            z = np.uint32(np.int32(zf * DEPTH_MAX + 0.5))
+            z = span_depth(zs, zx, np.float64(np.int32(i)))
             zb = depth[y, j]
             c = colors32[b, y, j]
             depth[y, j] = min(z, zb)
@@ -302,12 +312,23 @@ def span_depth(zs, zx, i):
 
 
 @njit(inline="always", **_JIT)
-def fused_depth(z, zb, depth_test, depth_write):
+def depth_masks(depth_test, depth_write):
+    """fused_depth's form of the depth state, fixed for a draw: (pass_all, keep), all ones
+    when the test is off (every fragment passes) and when nothing is stored (the buffer
+    keeps its value); else 0."""
+    ones = np.uint32(0xFFFFFFFF)
+    return (np.uint32(0) if depth_test else ones,
+            np.uint32(0) if (depth_test and depth_write) else ones)
+
+
+@njit(inline="always", **_JIT)
+def fused_depth(z, zb, pass_all, keep):
     """The GL_LESS depth test of the fused loops without branches: (whether the fragment
-    passes, the depth to store back).  With the test off every fragment passes and the
-    buffer keeps its value (read and written back: cheaper than a branch that would keep
-    the loop scalar)."""
-    return z < zb or not depth_test, (min(z, zb) if (depth_test and depth_write) else zb)
+    passes, the depth to store back), the state as depth_masks gives it.  Depths have 24
+    bits, so z < zb | all ones always holds and min(z | all ones, zb) is zb; bit operations,
+    because a select on a flag, even a loop-invariant one, kept LLVM from vectorising
+    the loop as well (one draw: 132 -> 112 ms)."""
+    return z < np.uint32(zb | pass_all), min(np.uint32(z | keep), zb)
 
 
 @njit(inline="always", **_JIT)

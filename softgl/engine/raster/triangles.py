@@ -204,6 +204,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     polygon_blend = blend_varyings and FR.fog_blend_path(fsi, nbuf, True)
     line_blend = blend_varyings and FR.fog_blend_path(fsi, nbuf, False)
     over = BL.is_over_blend(fsi)
+    pass_all, keep_depth = FR.depth_masks(depth_test, depth_write)
     fog = FR.fog_terms(fsi, fsf)
     X = np.empty(4, np.int64)
     Y = np.empty(4, np.int64)
@@ -434,11 +435,22 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                                                  inv_q0, fog)
                 # (two loops: LLVM does not take the test on uniform out of one)
                 if uniform:
+                    if zx == 0.0:
+                        # and one depth (a face parallel to the screen): converted once,
+                        # since its conversion per pixel costs more than the blend
+                        z = FR.span_depth(zs, 0.0, 0.0)
+                        for i in range(n):
+                            j = o + np.uintp(i)
+                            live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all,
+                                                               keep_depth)
+                            colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], ur, ug,
+                                                                   ub, ua, live, over,
+                                                                   force_alpha)
+                        continue
                     for i in range(n):
                         j = o + np.uintp(i)
                         z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
-                        live, depth[y, j] = FR.fused_depth(z, depth[y, j], depth_test,
-                                                           depth_write)
+                        live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
                         colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], ur, ug, ub, ua,
                                                                live, over, force_alpha)
                     continue
@@ -450,7 +462,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                                                      c1 + d1 * fi, c2 + d2 * fi, c3 + d3 * fi,
                                                      f0 + fd * fi, w, fog)
                     z = FR.span_depth(zs, zx, fi)
-                    live, depth[y, j] = FR.fused_depth(z, depth[y, j], depth_test, depth_write)
+                    live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
                     colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], sr, sg, sb, sa,
                                                            live, over, force_alpha)
                 continue
