@@ -241,10 +241,10 @@ def fused_line_span(crow, drow, x0, n, U0, V0, ux, vx, length, inv_length, half,
                                     inv_length, half, za, zb)
             r, g, b, a = _line_color(t, const, cc, ca, cd, qa, dq)
             zbuf = drun[i]
+            d = crun[i]                  # (loaded before the depth store: see triangles.py)
             live = (c > 0.0) & (i < n) & (z < zbuf)
             drun[i] = z if live & dwrite else zbuf
-            crun[i] = FR.fused_fragment(crun[i], r, g, b, a * np.float32(c), live, over,
-                                        force_alpha)
+            crun[i] = FR.fused_fragment(d, r, g, b, a * np.float32(c), live, over, force_alpha)
     else:
         for i in range(nv):
             c, t, z = line_fragment(U0, V0, ux, vx, np.float64(np.int32(i)), length,

@@ -417,7 +417,9 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 continue
             if fog_blend:
                 # shade_span under fog_blend_path, fused in one loop that LLVM vectorises
-                # (value functions only; unconditional stores; the index through int32)
+                # (value functions only; unconditional stores; the index through int32; the
+                # colour loaded before the depth is stored: loaded after, LLVM made the
+                # colour store a masked one, very slow here: 1.05 -> 0.41 ns per pixel)
                 for k in range(blend_k):
                     cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
                 c0, c1, c2, c3 = cs[0], cs[1], cs[2], cs[3]
@@ -441,18 +443,19 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                         z = FR.span_depth(zs, 0.0, 0.0)
                         for i in range(n):
                             j = o + np.uintp(i)
+                            d = colors32[b0, y, j]
                             live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all,
                                                                keep_depth)
-                            colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], ur, ug,
-                                                                   ub, ua, live, over,
-                                                                   force_alpha)
+                            colors32[b0, y, j] = FR.fused_fragment(d, ur, ug, ub, ua, live,
+                                                                   over, force_alpha)
                         continue
                     for i in range(n):
                         j = o + np.uintp(i)
                         z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
+                        d = colors32[b0, y, j]
                         live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
-                        colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], ur, ug, ub, ua,
-                                                               live, over, force_alpha)
+                        colors32[b0, y, j] = FR.fused_fragment(d, ur, ug, ub, ua, live, over,
+                                                               force_alpha)
                     continue
                 for i in range(n):
                     j = o + np.uintp(i)
@@ -462,9 +465,10 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                                                      c1 + d1 * fi, c2 + d2 * fi, c3 + d3 * fi,
                                                      f0 + fd * fi, w, fog)
                     z = FR.span_depth(zs, zx, fi)
+                    d = colors32[b0, y, j]
                     live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
-                    colors32[b0, y, j] = FR.fused_fragment(colors32[b0, y, j], sr, sg, sb, sa,
-                                                           live, over, force_alpha)
+                    colors32[b0, y, j] = FR.fused_fragment(d, sr, sg, sb, sa, live, over,
+                                                           force_alpha)
                 continue
             for i in range(n):           # int32 conversions vectorise (see fragment.py)
                 zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
