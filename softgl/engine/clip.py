@@ -11,7 +11,7 @@ the eye from ever reaching the divide.
 Primitives entirely inside pass through untouched; only those crossing a plane pay.
 """
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 W_EPSILON = 1e-30
 MAX_PLANES = 7 + 6          # the view volume, the w guard and six client planes
@@ -19,16 +19,16 @@ MAX_PLANES = 7 + 6          # the view volume, the w guard and six client planes
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
 
-@njit(**_JIT)
+@njit(parallel=True, **_JIT)
 def plane_distances(clip, eye, user_planes):
     """(n, 7 + P) signed distances to the view volume's planes and the user clip planes,
-    and each vertex's outcode (bit k set: outside plane k, d < 0 or NaN), in one pass;
-    non-finite vertices are outside everything."""
+    and each vertex's outcode (bit k set: outside plane k, d < 0 or NaN), in one pass
+    (parallel over the vertices); non-finite vertices are outside everything."""
     n = clip.shape[0]
     P = user_planes.shape[0]
     d = np.empty((n, 7 + P), np.float64)
     codes = np.zeros(n, np.int64)
-    for i in range(n):
+    for i in prange(n):
         x, y, z, w = clip[i, 0], clip[i, 1], clip[i, 2], clip[i, 3]
         finite = np.isfinite(x) and np.isfinite(y) and np.isfinite(z) and np.isfinite(w)
         if not finite:

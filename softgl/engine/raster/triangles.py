@@ -49,9 +49,10 @@ def snap(v):
 
 
 @njit(inline="always", **_JIT)
-def _band_range(win, prims, t, band_height, nbands, xlo, ylo, xhi, yhi):
+def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi):
     """The bands (first, last) that primitive t's bounding box overlaps; first > last when
-    it misses the window (or the scissor box) or has a NaN coordinate."""
+    it misses the window (or the scissor box) or has a NaN coordinate.  band_of: the band
+    of each row (a table: a division per primitive cost more than the rest)."""
     y0 = np.inf
     y1 = -np.inf
     x0 = np.inf
@@ -66,7 +67,7 @@ def _band_range(win, prims, t, band_height, nbands, xlo, ylo, xhi, yhi):
     r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1) if y1 == y1 else 0
     if r1 < r0 or x1 < xlo or x0 > xhi or not (x0 == x0 and x1 == x1):
         return 1, 0
-    return r0 // band_height, min(r1 // band_height, nbands - 1)
+    return np.int64(band_of[r0]), np.int64(band_of[r1])
 
 
 @njit(**_JIT)
@@ -75,23 +76,28 @@ def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi):
 
     Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]]."""
     P = prims.shape[0]
+    band_of = np.empty(max(yhi, 1), np.int16)        # rows ylo .. yhi - 1 are looked up
+    for r in range(band_of.shape[0]):
+        band_of[r] = min(r // band_height, nbands - 1)
     if nbands == 1:                 # one band (one thread): the survivors, in one pass
         ids = np.empty(P, np.int32)
         m = 0
         for t in range(P):
-            first, last = _band_range(win, prims, t, band_height, 1, xlo, ylo, xhi, yhi)
+            first, last = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi)
             if first <= last:
                 ids[m] = t
                 m += 1
         offsets = np.zeros(2, np.int64)
         offsets[1] = m
         return offsets, ids[:m]
-    first = np.empty(P, np.int64)
-    last = np.empty(P, np.int64)
+    # (16-bit band numbers: the two passes read and write less)
+    first = np.empty(P, np.int16)
+    last = np.empty(P, np.int16)
     counts = np.zeros(nbands + 1, np.int64)
     for t in range(P):
-        first[t], last[t] = _band_range(win, prims, t, band_height, nbands, xlo, ylo, xhi, yhi)
-        for bnd in range(first[t], last[t] + 1):
+        f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi)
+        first[t], last[t] = f, l
+        for bnd in range(f, l + 1):
             counts[bnd + 1] += 1
     offsets = np.cumsum(counts)
     fill = offsets[:-1].copy()
