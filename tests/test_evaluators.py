@@ -323,7 +323,8 @@ def test_eval_mesh2_modes_draw_the_grid(gl):
     area = 0.0
     for r in tris:
         a, b, c = (np.array(v.vertex[:2]) for v in r[1:])
-        area += 0.5 * abs(np.cross(b - a, c - a))
+        (ux, uy), (vx, vy) = b - a, c - a
+        area += 0.5 * abs(ux * vy - uy * vx)
     assert area > 0
     assert gl.glGetError() == 0
 
