@@ -27,7 +27,7 @@ segment of a strip), and each piece is drawn as a segment of its own.
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
@@ -173,61 +173,73 @@ def segment_parallelogram(x1, y1, x2, y2, width, x, y):
     return x, y, 1, swapped, True
 
 
-@njit(**_JIT)
+_RUNS = 64          # line_quads works on this many runs of segments in parallel
+
+
+@njit(parallel=True, **_JIT)
 def line_quads(win, var, segs, width, fb_height, flat, prov):
     """One convex quadrilateral per segment: corner window coordinates (4L, 4) (x, y, z,
-    1/w in GL's y-up frame), corner varyings (4L, K) and quads (L, 4).  Varyings, depth and 1/w
-    vary along the major axis as on the segment; with flat shading every corner takes the
-    colour of the segment's provoking vertex."""
+    1/w in GL's y-up frame), corner varyings (4L, K) and quads (Q, 4) of the Q segments
+    kept (finite, of length > 0), in order; segment s's corners are rows 4s .. 4s + 3.
+    Varyings, depth and 1/w vary along the major axis as on the segment; with flat
+    shading every corner takes the colour of the segment's provoking vertex.  Parallel
+    over runs of segments."""
     L = segs.shape[0]
     K = var.shape[1]
     out_win = np.zeros((4 * L, 4), np.float64)
     out_var = np.zeros((4 * L, K), np.float32)
-    quads = np.zeros((L, 4), np.int32)
-    cx = np.zeros(4, np.int64)          # one segment's corners (no allocation per segment)
-    cy = np.zeros(4, np.int64)
-    n = 0
+    kept = np.zeros(L, np.bool_)
     w32 = F32(width)
     H = F32(fb_height)
+    run = (L + _RUNS - 1) // _RUNS
+    for r in prange(_RUNS):
+        cx = np.zeros(4, np.int64)      # one segment's corners (no allocation per segment)
+        cy = np.zeros(4, np.int64)
+        for s in range(r * run, min(L, r * run + run)):
+            a, b = segs[s, 0], segs[s, 1]
+            ax, bx = F32(win[a, 0]), F32(win[b, 0])
+            ay, by = H - F32(win[a, 1]), H - F32(win[b, 1])      # y-down frame
+            if not (np.isfinite(ax) and np.isfinite(ay) and np.isfinite(bx)
+                    and np.isfinite(by)):
+                continue
+            qx, qy, major, swapped, ok = segment_parallelogram(ax, ay, bx, by, w32, cx, cy)
+            if not ok:
+                continue
+            kept[s] = True
+            # attributes as functions of the major coordinate through the two endpoints
+            if major == 0:
+                c0, c1 = float(win[a, 0]), float(win[b, 0])
+            else:
+                c0, c1 = float(ay), float(by)
+            denom = c1 - c0
+            base = 4 * s
+            for k in range(4):
+                X = qx[k] / 256.0 + 0.5
+                Yd = qy[k] / 256.0 + 0.5
+                out_win[base + k, 0] = X
+                out_win[base + k, 1] = float(H) - Yd
+                c = X if major == 0 else Yd
+                t = (c - c0) / denom
+                qa, qb = win[a, 3], win[b, 3]
+                q = qa + t * (qb - qa)
+                out_win[base + k, 2] = win[a, 2] + t * (win[b, 2] - win[a, 2])
+                out_win[base + k, 3] = q
+                # perspective-correct: a/w interpolated along the axis, divided by 1/w
+                for j in range(K):
+                    pa = var[a, j] * qa
+                    pb = var[b, j] * qb
+                    out_var[base + k, j] = (pa + t * (pb - pa)) / q if q != 0 else var[a, j]
+                if flat:
+                    for j in range(4):
+                        out_var[base + k, j] = var[prov[s], j]
+    quads = np.empty((L, 4), np.int32)
+    n = 0
     for s in range(L):
-        a, b = segs[s, 0], segs[s, 1]
-        ax, bx = F32(win[a, 0]), F32(win[b, 0])
-        ay, by = H - F32(win[a, 1]), H - F32(win[b, 1])      # y-down frame
-        if not (np.isfinite(ax) and np.isfinite(ay) and np.isfinite(bx) and np.isfinite(by)):
-            continue
-        qx, qy, major, swapped, ok = segment_parallelogram(ax, ay, bx, by, w32, cx, cy)
-        if not ok:
-            continue
-        # attributes as functions of the major coordinate through the two endpoints
-        if major == 0:
-            c0, c1 = float(win[a, 0]), float(win[b, 0])
-        else:
-            c0, c1 = float(ay), float(by)
-        denom = c1 - c0
-        base = 4 * n
-        for k in range(4):
-            X = qx[k] / 256.0 + 0.5
-            Yd = qy[k] / 256.0 + 0.5
-            out_win[base + k, 0] = X
-            out_win[base + k, 1] = float(H) - Yd
-            c = X if major == 0 else Yd
-            t = (c - c0) / denom
-            qa, qb = win[a, 3], win[b, 3]
-            q = qa + t * (qb - qa)
-            out_win[base + k, 2] = win[a, 2] + t * (win[b, 2] - win[a, 2])
-            out_win[base + k, 3] = q
-            # perspective-correct: a/w interpolated along the axis, divided by 1/w
-            for j in range(K):
-                pa = var[a, j] * qa
-                pb = var[b, j] * qb
-                out_var[base + k, j] = (pa + t * (pb - pa)) / q if q != 0 else var[a, j]
-            if flat:
-                for j in range(4):
-                    out_var[base + k, j] = var[prov[s], j]
-        for k in range(4):
-            quads[n, k] = base + k
-        n += 1
-    return out_win[:4 * n], out_var[:4 * n], quads[:n]
+        if kept[s]:
+            for k in range(4):
+                quads[n, k] = 4 * s + k
+            n += 1
+    return out_win, out_var, quads[:n]
 
 
 @njit(**_JIT)
