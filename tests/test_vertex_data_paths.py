@@ -50,6 +50,27 @@ def test_client_arrays_and_elements(gl):
     assert np.array_equal(read_rgb(gl), ref)
 
 
+def test_elements_not_starting_at_zero(gl):
+    """Indices whose smallest is not 0 (softgl reads only the range they use) draw what
+    glDrawArrays draws from that first vertex, and the caller's index array is left as
+    it was."""
+    pixel_ortho(gl)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, VERTS)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, COLORS)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 1, 3)
+    ref = read_rgb(gl)
+    assert len(np.unique(ref.reshape(-1, 3), axis=0)) > 10
+    for idx in (np.array([1, 2, 3], np.uint32), np.array([1, 2, 3], np.int64)):
+        kept = idx.copy()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT, idx)
+        assert np.array_equal(read_rgb(gl), ref)
+        assert np.array_equal(idx, kept)
+
+
 def test_interleaved_and_integer_colours(gl):
     ref = reference(gl)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)

@@ -330,7 +330,9 @@ def _draw_elements(op, ctx, mode, count, type_, indices, args, lo=None, hi=None)
     last = int(idx.max())
     batch = _batch(ctx, op, first, last - first + 1, args)
     if batch is not None:
-        _draw_or_record(ctx, int(mode), batch, idx - first)
+        if first:
+            idx -= first            # (in place: read_indices returns a new array)
+        _draw_or_record(ctx, int(mode), batch, idx)
 
 
 def glDrawElements(mode, count, type, indices):
