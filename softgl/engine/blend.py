@@ -205,8 +205,8 @@ def over_pixel(d, r, g, b, sa, force_alpha):
     source colour r, g, b, sa -> the packed uint32 result, blend_logic_write_general's
     integer arithmetic without branches, two channels per 32-bit lane (red with blue,
     green with alpha).  The sum needs no saturation: x sa / 255 + y (255 - sa) / 255 in
-    this rounding never exceeds 255 (checked for every x, y, sa in tests/test_blend.py),
-    so no half carries into the next."""
+    this rounding never exceeds 255 (checked for every x, y, sa in
+    tests/test_blend_fast_path.py), so no half carries into the next."""
     fd = U32(255 - sa)
     dst = U32(d)
     rb = U32(mul_unorm8_pair(U32(U32(r) | U32(U32(b) << 16)), sa)

@@ -324,10 +324,11 @@ def depth_masks(depth_test, depth_write):
 @njit(inline="always", **_JIT)
 def fused_depth(z, zb, pass_all, keep):
     """The GL_LESS depth test of the fused loops without branches: (whether the fragment
-    passes, the depth to store back), the state as depth_masks gives it.  Depths have 24
-    bits, so z < zb | all ones always holds and min(z | all ones, zb) is zb; bit operations,
-    because a select on a flag, even a loop-invariant one, kept LLVM from vectorising
-    the loop as well (one draw: 132 -> 112 ms)."""
+    passes, the depth to store back), the state as depth_masks gives it.  Depths have
+    framebuffer.DEPTH_BITS = 24 bits, so z < (zb | all ones) always holds and
+    min(z | all ones, zb) is zb.  Bit operations, because a select on a flag, even a
+    loop-invariant one, kept LLVM from vectorising the loop as well (one draw: 132 ->
+    112 ms)."""
     return z < np.uint32(zb | pass_all), min(np.uint32(z | keep), zb)
 
 
