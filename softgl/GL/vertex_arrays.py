@@ -326,8 +326,7 @@ def _draw_elements(op, ctx, mode, count, type_, indices, args, lo=None, hi=None)
     idx = A.read_indices(ctx, count, type_, indices)
     if idx is None:
         raise ValueError("%s: the index data holds fewer than %d indices" % (op.__name__, count))
-    first = int(idx.min())
-    last = int(idx.max())
+    first, last = (int(v) for v in A.index_range(idx))
     batch = _batch(ctx, op, first, last - first + 1, args)
     if batch is not None:
         if first:

@@ -10,6 +10,7 @@ Table 2.9; positions and texture coordinates are taken as they are.
 import ctypes
 
 import numpy as np
+from numba import njit
 
 from softgl.GL import constants as C
 from softgl.engine.pixels import as_bytes
@@ -151,6 +152,17 @@ def read_batch(ctx, first, count):
     else:
         edge = np.array([st.current_edge_flag])
     return VertexBatch(pos, color, normal, tex, sec, fog, edge)
+
+
+@njit(cache=True, nogil=True)
+def index_range(idx):
+    """(smallest, largest) of a non-empty int64 index array, in one pass."""
+    lo = idx[0]
+    hi = idx[0]
+    for v in idx:
+        lo = min(lo, v)
+        hi = max(hi, v)
+    return lo, hi
 
 
 def read_indices(ctx, count, type_, indices):

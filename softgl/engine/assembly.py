@@ -144,18 +144,31 @@ def _polygon_loops(mode, n):
     return _ar(n)[None, :], np.zeros(1, np.int64)
 
 
-def polygons(mode, n):
+def polygons(mode, n, indices=None):
+    """The Polygons of n vertices 0..n-1, or of the element indices (int64) when given."""
+    if mode == C.GL_TRIANGLES and indices is not None:
+        # the triangles are the indices as they come: no 0..n-1 loops to build and map
+        m = n // 3
+        loops = np.ascontiguousarray(indices[:3 * m]).reshape(m, 3)
+        return Polygons(loops, loops[:, 2].copy())
     loops, prov = _polygon_loops(mode, n)
     if loops.size == 0:
         loops = np.zeros((0, 3), np.int64)
         prov = np.zeros(0, np.int64)
-    return Polygons(loops, prov, sequential=mode == C.GL_TRIANGLES)
+    prim = Polygons(loops, prov, sequential=mode == C.GL_TRIANGLES)
+    if indices is not None:
+        prim.map_vertices(indices)
+    return prim
 
 
-def assemble(mode, n):
-    """('points', idx) | ('lines', Lines) | ('polygons', Polygons) for n vertices."""
+def assemble(mode, n, indices=None):
+    """('points', idx) | ('lines', Lines) | ('polygons', Polygons) for n vertices, numbered
+    0..n-1 or, when given, by glDrawElements' element indices (int64, n of them)."""
     if mode == C.GL_POINTS:
-        return "points", points(n)
+        return "points", points(n) if indices is None else indices[:n]
     if mode in LINE_MODES:
-        return "lines", lines(mode, n)
-    return "polygons", polygons(mode, n)
+        prim = lines(mode, n)
+        if indices is not None:
+            prim = Lines(indices[prim.segments], indices[prim.provoking], prim.resets)
+        return "lines", prim
+    return "polygons", polygons(mode, n, indices)

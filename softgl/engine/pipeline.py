@@ -87,21 +87,15 @@ def draw(ctx, mode, batch, indices=None):
         selection.draw(ctx, mode, batch, indices)
         return
     vout = vertex.process(ctx, batch)
-    kind, prim = assembly.assemble(mode, n)
+    kind, prim = assembly.assemble(mode, n,
+                                   None if indices is None else np.asarray(indices, np.int64))
     setup = RasterSetup(ctx, vout.layout)
     if kind == "points":
-        pts = prim if indices is None else np.asarray(indices, np.int64)[prim]
-        _draw_points(ctx, vout, pts, setup)
+        _draw_points(ctx, vout, prim, setup)
     elif kind == "lines":
-        segs, prov = prim.segments, prim.provoking
-        if indices is not None:
-            idx = np.asarray(indices, np.int64)
-            segs, prov = idx[segs], idx[prov]
-        _draw_segments(ctx, vout, segs, prov, prim.resets, setup, vout.var, vout.clip,
-                       vout.eye)
+        _draw_segments(ctx, vout, prim.segments, prim.provoking, prim.resets, setup, vout.var,
+                       vout.clip, vout.eye)
     else:
-        if indices is not None:
-            prim.map_vertices(np.asarray(indices, np.int64))
         _draw_polygons(ctx, mode, vout, prim, setup)
     setup.inspect(ctx, mode)
 
