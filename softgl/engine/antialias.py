@@ -43,7 +43,6 @@ from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
 from softgl.engine import inspector as INS
 from softgl.engine.raster import triangles as RT
-from softgl.engine.framebuffer import DEPTH_MAX
 
 _JIT = dict(cache=True, error_model="numpy", nogil=True)
 BAND_HEIGHT = 16
@@ -200,8 +199,7 @@ def line_fragment(U0, V0, ux, vx, i, length, inv_length, half, za, zb):
     U = U0 + ux * i
     c = line_coverage(U, V0 + vx * i, length, half)
     t = min(1.0, max(0.0, U * inv_length))
-    zf = min(1.0, max(0.0, za + t * (zb - za)))
-    return c, t, np.uint32(np.int32(zf * DEPTH_MAX + 0.5))
+    return c, t, FR.stored_depth(za + t * (zb - za))
 
 
 @njit(inline="always", **_JIT)
@@ -526,8 +524,7 @@ def smooth_point_band(band, offsets, ids, win, var, pts, size, zoffset, area_sam
         x1 = min(xhi - 1, np.int64(math.ceil(x + R)) - 1)
         if rb < ra or x1 < x0:
             continue
-        zf = min(1.0, max(0.0, win[v, 2] + zoffset))
-        z24 = np.uint32(zf * DEPTH_MAX + 0.5)
+        z24 = FR.stored_depth(win[v, 2] + zoffset)
         q = win[v, 3]
         for c in range(4):
             const_rgba[c] = var[v, c]
@@ -722,8 +719,7 @@ def smooth_triangle_band(band, offsets, ids, win, var, back, tris, tflags, tprov
             ey = y + 0.5 - y0
             zs = z0 + zx * ex + zy * ey
             for i in range(n):
-                zf = min(1.0, max(0.0, zs + zx * i))
-                zspan[i] = np.uint32(zf * DEPTH_MAX + 0.5)
+                zspan[i] = FR.span_depth(zs, zx, i)
             qs = q0 + qx * ex + qy * ey
             for k in range(K):
                 planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey

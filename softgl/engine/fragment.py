@@ -293,8 +293,7 @@ def shade_constant_span(y, x0, n, zs, zx, packed, colors32, depth, draw_bufs, fs
         return
     for i in range(n):
         j = o + np.uintp(i)
-        zf = min(1.0, max(0.0, zs + zx * i))
-        z = np.uint32(zf * DEPTH_MAX + 0.5)
+        z = span_depth(zs, zx, i)
         if T.compare(func, z, depth[y, j]):
             if dwrite:
                 depth[y, j] = z
@@ -304,11 +303,17 @@ def shade_constant_span(y, x0, n, zs, zx, packed, colors32, depth, draw_bufs, fs
 
 
 @njit(inline="always", **_JIT)
-def span_depth(zs, zx, i):
-    """The window depth of pixel i of a span whose depth is zs + zx i, as the buffer stores
-    it (clamped to [0, 1], to 24 bits)."""
-    zf = min(1.0, max(0.0, zs + zx * i))
+def stored_depth(z):
+    """A window depth as the depth buffer stores it: clamped to [0, 1] (NaN to 0), to
+    DEPTH_BITS bits, rounded."""
+    zf = min(1.0, max(0.0, z))
     return np.uint32(np.int32(zf * DEPTH_MAX + 0.5))     # (through int32: it vectorises)
+
+
+@njit(inline="always", **_JIT)
+def span_depth(zs, zx, i):
+    """The stored depth of pixel i of a span whose depth is zs + zx i."""
+    return stored_depth(zs + zx * i)
 
 
 @njit(inline="always", **_JIT)

@@ -12,7 +12,6 @@ from numba import njit, prange
 from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
 from softgl.engine import inspector as INS
-from softgl.engine.framebuffer import DEPTH_MAX
 
 BAND_HEIGHT = 16
 
@@ -75,8 +74,7 @@ def raster_point_band(band, band_height, offsets, ids, win, var, pts, size, zoff
         n = x1 - x0
         if n <= 0:
             continue
-        zf = min(1.0, max(0.0, win[v, 2] + zoffset))
-        z24 = np.uint32(zf * DEPTH_MAX + 0.5)
+        z24 = FR.stored_depth(win[v, 2] + zoffset)
         for c in range(4):
             const_rgba[c] = var[v, c]
         for r in range(max(cy0, row0), min(cy0 + wi, row1)):

@@ -26,14 +26,14 @@ from softgl.engine import fragment as FR
 from softgl.engine import fragment_state as F
 from softgl.engine import fragment_tests as T
 from softgl.engine import inspector as INS
-from softgl.engine.framebuffer import DEPTH_MAX
+from softgl.engine.framebuffer import DEPTH_BITS
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 HALF = SUBPIXEL // 2
 BAND_HEIGHT = 16                        # the smallest band; see band_height()
 SMALL_COLUMNS = 8                       # narrower bounding boxes: edge functions per pixel
-DEPTH_UNIT = 1.0 / (1 << 24)            # r of glPolygonOffset: the depth buffer's resolution
+DEPTH_UNIT = 1.0 / (1 << DEPTH_BITS)    # r of glPolygonOffset: the depth buffer's resolution
 
 # per-primitive flags
 BACK_FACING = 1       # use the back colours (two-sided lighting)
@@ -477,8 +477,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                                                            force_alpha)
                 continue
             for i in range(n):           # int32 conversions vectorise (see fragment.py)
-                zf = min(1.0, max(0.0, zs + zx * np.float64(np.int32(i))))
-                zspan[i] = np.uint32(np.int32(zf * DEPTH_MAX + 0.5))
+                zspan[i] = FR.span_depth(zs, zx, np.float64(np.int32(i)))
                 mask[i] = 1
             if need_planes:
                 # the span's planes: value at its first pixel, d/dx, d/dy (texture LOD)
