@@ -250,18 +250,21 @@ def _fill_triangles(win, tris, src, polygon, provoking, count, ccw_is_front, cul
     assembled triangle each came from): (triangles int32 (T, 3), flags int32, provoking
     vertex int32, polygon int64 of each, front bool per polygon).  A polygon's facing is
     the sign of its window-space area (NaN and infinite parts ignored); cull: 0 none,
-    1 front, 2 back, 3 both faces."""
+    1 front, 2 back, 3 both faces.  When nothing depends on the facing (no culling, one
+    polygon mode, one-sided lighting) it is not computed and front is all True."""
     T = tris.shape[0]
-    area = np.zeros(count, np.float64)
-    for t in range(T):
-        a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
-        s = ((win[b, 0] - win[a, 0]) * (win[c, 1] - win[a, 1])
-             - (win[c, 0] - win[a, 0]) * (win[b, 1] - win[a, 1]))
-        if s == s and abs(s) != np.inf:
-            area[polygon[src[t]]] += s
-    front = np.empty(count, np.bool_)
-    for p in range(count):
-        front[p] = (area[p] > 0) == ccw_is_front
+    front = np.ones(count, np.bool_)
+    if cull != 0 or mode_front != mode_back or two_sided:
+        # (the vertex reads make this half of the pass: 1M triangles, 5 of 10 ms)
+        area = np.zeros(count, np.float64)
+        for t in range(T):
+            a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
+            s = ((win[b, 0] - win[a, 0]) * (win[c, 1] - win[a, 1])
+                 - (win[c, 0] - win[a, 0]) * (win[b, 1] - win[a, 1]))
+            if s == s and abs(s) != np.inf:
+                area[polygon[src[t]]] += s
+        for p in range(count):
+            front[p] = (area[p] > 0) == ccw_is_front
     out = np.empty((T, 3), np.int32)
     flags = np.empty(T, np.int32)
     prov = np.empty(T, np.int32)

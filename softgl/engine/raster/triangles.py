@@ -18,6 +18,7 @@ The work is split into horizontal bands of rows; each band is rasterized by one 
 the primitives overlapping it in submission order, so the image does not depend on the
 number of threads.
 """
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -51,30 +52,38 @@ def snap(v):
 @njit(inline="always", **_JIT)
 def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi):
     """The bands (first, last) that primitive t's bounding box overlaps; first > last when
-    it misses the window (or the scissor box) or has a NaN coordinate.  band_of: the band
+    it misses the window (or the scissor box) or has a NaN or infinite coordinate.  band_of: the band
     of each row (a table: a division per primitive cost more than the rest)."""
     y0 = np.inf
     y1 = -np.inf
     x0 = np.inf
     x1 = -np.inf
+    finite = True
     for e in range(prims.shape[1]):
         v = prims[t, e]
-        y0 = min(y0, win[v, 1])
-        y1 = max(y1, win[v, 1])
-        x0 = min(x0, win[v, 0])
-        x1 = max(x1, win[v, 0])
-    r0 = max(np.int64(np.floor(y0 - 0.5)), ylo) if y0 == y0 else 1
-    r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1) if y1 == y1 else 0
-    if r1 < r0 or x1 < xlo or x0 > xhi or not (x0 == x0 and x1 == x1):
+        x = win[v, 0]
+        y = win[v, 1]
+        finite = finite & (abs(x) < np.inf) & (abs(y) < np.inf)      # (False for NaN)
+        y0 = min(y0, y)
+        y1 = max(y1, y)
+        x0 = min(x0, x)
+        x1 = max(x1, x)
+    if not finite:
+        return 1, 0
+    r0 = max(np.int64(np.floor(y0 - 0.5)), ylo)
+    r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1)
+    if r1 < r0 or x1 < xlo or x0 > xhi:
         return 1, 0
     return np.int64(band_of[r0]), np.int64(band_of[r1])
 
 
-@njit(**_JIT)
-def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi):
+@njit(cache=True, error_model="numpy", parallel=True)
+def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks):
     """Assign primitives to the bands of rows their bounding boxes overlap, in order.
 
-    Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]]."""
+    Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]].  The primitives
+    are taken in nchunks runs in parallel (one per thread: the pass is mostly waiting on
+    the vertex reads); run c's entries of a band follow run c - 1's, so the order holds."""
     P = prims.shape[0]
     band_of = np.empty(max(yhi, 1), np.int16)        # rows ylo .. yhi - 1 are looked up
     for r in range(band_of.shape[0]):
@@ -90,22 +99,42 @@ def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi):
         offsets = np.zeros(2, np.int64)
         offsets[1] = m
         return offsets, ids[:m]
+    C = max(1, min(nchunks, P // 4096))             # (tiny draws: one run)
+    step = -(-P // C)
     # (16-bit band numbers: the two passes read and write less)
     first = np.empty(P, np.int16)
     last = np.empty(P, np.int16)
-    counts = np.zeros(nbands + 1, np.int64)
-    for t in range(P):
-        f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi)
-        first[t], last[t] = f, l
-        for bnd in range(f, l + 1):
-            counts[bnd + 1] += 1
-    offsets = np.cumsum(counts)
-    fill = offsets[:-1].copy()
-    ids = np.empty(offsets[-1], np.int32)
-    for t in range(P):
-        for bnd in range(first[t], last[t] + 1):
-            ids[fill[bnd]] = t
-            fill[bnd] += 1
+    counts = np.zeros((C, nbands), np.int64)
+    for c in prange(C):
+        t0 = c * step
+        t1 = min(P, t0 + step)
+        for t in range(t0, t1):
+            f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi)
+            first[t], last[t] = f, l
+        # (counted in the thread's own array: the rows of counts share cache lines, and
+        # the threads writing them in turn cost more than the pass)
+        cnt = np.zeros(nbands, np.int64)
+        for t in range(t0, t1):
+            for bnd in range(first[t], last[t] + 1):
+                cnt[bnd] += 1
+        counts[c] = cnt
+    # where each run's entries of each band start: bands in order, runs in order inside
+    fill = np.empty((C, nbands), np.int64)
+    offsets = np.zeros(nbands + 1, np.int64)
+    m = 0
+    for bnd in range(nbands):
+        offsets[bnd] = m
+        for c in range(C):
+            fill[c, bnd] = m
+            m += counts[c, bnd]
+    offsets[nbands] = m
+    ids = np.empty(m, np.int32)
+    for c in prange(C):
+        at = fill[c].copy()                        # (the thread's own, as above)
+        for t in range(c * step, min(P, c * step + step)):
+            for bnd in range(first[t], last[t] + 1):
+                ids[at[bnd]] = t
+                at[bnd] += 1
     return offsets, ids
 
 
@@ -527,7 +556,6 @@ def raster_triangles(band_height, offsets, ids, win, var, back, prims, tflags, t
 def band_height(height):
     """Rows per band: few bands (a primitive crossing into another band is set up again
     there), but a few per thread so that the threads share the work evenly."""
-    import numba
     bands = 4 * numba.get_num_threads() if numba.get_num_threads() > 1 else 1
     return max(BAND_HEIGHT, -(-height // bands))
 
@@ -547,7 +575,7 @@ def draw_triangles(target, win, var, back, prims, tflags, tprov, offset, fsi, fs
     nbands = (H + bh - 1) // bh
     offsets, ids = bin_rows(win, prims, bh, nbands, max(0, int(fsi[F.SCISSOR_X0])),
                             max(0, int(fsi[F.SCISSOR_Y0])), min(W, int(fsi[F.SCISSOR_X1])),
-                            min(H, int(fsi[F.SCISSOR_Y1])))
+                            min(H, int(fsi[F.SCISSOR_Y1])), numba.get_num_threads())
     if ids.shape[0] == 0:
         return
     raster_triangles(bh, offsets, ids, win, var, back, prims, tflags, tprov,
