@@ -24,7 +24,7 @@ STAGES = [
     ("softgl.engine.texgen", "texture_coordinates", "vertex: texcoords"),
     ("softgl.engine.assembly", "assemble", "primitive assembly"),
     ("softgl.engine.pipeline", "RasterSetup", "state packing"),
-    ("softgl.engine.clip", "plane_distances", "clip"),
+    ("softgl.engine.clip", "outcodes", "clip"),
     ("softgl.engine.clip", "clip_polygons", "clip"),
     ("softgl.engine.clip", "clip_segments", "clip"),
     ("softgl.engine.clip", "window_coordinates", "viewport transform"),

@@ -166,7 +166,7 @@ def set_raster_pos(ctx, x, y, z, w):
         [np.asarray(tc, np.float32).reshape(1, 4) for tc in st.current_texcoord],
         np.asarray(st.current_secondary_color, np.float32).reshape(1, 4), None, None)
     out = vertex.process(ctx, batch)
-    codes = CL.plane_distances(out.clip, out.eye, pipeline.user_clip_planes(ctx))[1]
+    codes = CL.outcodes(out.clip, out.eye, pipeline.user_clip_planes(ctx))
     if codes[0] != 0:
         st.raster_valid = False
         return

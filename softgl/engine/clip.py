@@ -20,41 +20,42 @@ _JIT = dict(cache=True, error_model="numpy", nogil=True)
 
 
 @njit(parallel=True, **_JIT)
-def plane_distances(clip, eye, user_planes):
-    """(n, 7 + P) signed distances to the view volume's planes and the user clip planes,
-    and each vertex's outcode (bit k set: outside plane k, d < 0 or NaN), in one pass
-    (parallel over the vertices); non-finite vertices are outside everything."""
+def outcodes(clip, eye, user_planes):
+    """Each vertex's outcode: bit k set when it is outside plane k of the view volume's
+    seven and then the user clip planes (plane_distance < 0, or NaN), in one pass parallel
+    over the vertices; non-finite vertices are outside everything.  The distances
+    themselves are computed again where a primitive is clipped: storing them for every
+    vertex wrote more than the pass reads."""
     n = clip.shape[0]
-    P = user_planes.shape[0]
-    d = np.empty((n, 7 + P), np.float64)
+    m = 7 + user_planes.shape[0]
     codes = np.zeros(n, np.int64)
     for i in prange(n):
-        x, y, z, w = clip[i, 0], clip[i, 1], clip[i, 2], clip[i, 3]
-        finite = np.isfinite(x) and np.isfinite(y) and np.isfinite(z) and np.isfinite(w)
-        if not finite:
-            for k in range(7 + P):
-                d[i, k] = -1.0
-            codes[i] = (1 << (7 + P)) - 1
-            continue
-        d[i, 0] = w + x
-        d[i, 1] = w - x
-        d[i, 2] = w + y
-        d[i, 3] = w - y
-        d[i, 4] = w + z
-        d[i, 5] = w - z
-        d[i, 6] = w - W_EPSILON
-        for k in range(P):
-            d[i, 7 + k] = (user_planes[k, 0] * eye[i, 0] + user_planes[k, 1] * eye[i, 1]
-                           + user_planes[k, 2] * eye[i, 2] + user_planes[k, 3] * eye[i, 3])
         c = 0
-        for k in range(7 + P):
-            c |= (0 if d[i, k] >= 0.0 else 1) << k
+        for k in range(m):
+            c |= (0 if plane_distance(clip, eye, user_planes, i, k) >= 0.0 else 1) << k
         codes[i] = c
-    return d, codes
+    return codes
+
+
+@njit(inline="always", **_JIT)
+def plane_distance(clip, eye, user_planes, i, k):
+    """Signed distance of vertex i to plane k (0-5: the view volume's -w <= x, y, z <= w;
+    6: w >= W_EPSILON; then the user planes in eye space); -1 for a non-finite vertex."""
+    x, y, z, w = clip[i, 0], clip[i, 1], clip[i, 2], clip[i, 3]
+    if not (np.isfinite(x) and np.isfinite(y) and np.isfinite(z) and np.isfinite(w)):
+        return -1.0
+    if k < 6:
+        v = x if k < 2 else (y if k < 4 else z)
+        return w + v if k % 2 == 0 else w - v
+    if k == 6:
+        return w - W_EPSILON
+    u = k - 7
+    return (user_planes[u, 0] * eye[i, 0] + user_planes[u, 1] * eye[i, 1]
+            + user_planes[u, 2] * eye[i, 2] + user_planes[u, 3] * eye[i, 3])
 
 
 @njit(**_JIT)
-def _new_vertex(a, b, t, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, j, two_sided):
+def _new_vertex(a, b, t, clip, eye, var, back, planes, nclip, neye, nvar, nback, nd, j, two_sided):
     """Write the vertex a + t (b - a) at new index j (arrays of new vertices)."""
     N = clip.shape[0]
     for c in range(4):
@@ -73,28 +74,28 @@ def _new_vertex(a, b, t, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, 
             va = back[a, k] if a < N else nback[a - N, k]
             vb = back[b, k] if b < N else nback[b - N, k]
             nback[j, k] = va + t * (vb - va)
-    for k in range(d.shape[1]):
-        va = d[a, k] if a < N else nd[a - N, k]
-        vb = d[b, k] if b < N else nd[b - N, k]
+    for k in range(nd.shape[1]):
+        va = plane_distance(clip, eye, planes, a, k) if a < N else nd[a - N, k]
+        vb = plane_distance(clip, eye, planes, b, k) if b < N else nd[b - N, k]
         nd[j, k] = va + t * (vb - va)
 
 
 @njit(**_JIT)
-def _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided, d, nclip, neye,
+def _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided, planes, nclip, neye,
                nvar, nback, nd, nv):
     """Sutherland-Hodgman: clip the polygon poly[:count] (vertex indices; >= N are new
     vertices) against every plane whose bit is set in allc.  New vertices are written from
     index nv of the n* arrays.  Returns (count, nv)."""
     N = clip.shape[0]
-    for k in range(d.shape[1]):
+    for k in range(nd.shape[1]):
         if not (allc >> k) & 1:
             continue
         nt = 0
         for e in range(count):
             a = poly[e]
             b = poly[(e + 1) % count]
-            da = d[a, k] if a < N else nd[a - N, k]
-            db = d[b, k] if b < N else nd[b - N, k]
+            da = plane_distance(clip, eye, planes, a, k) if a < N else nd[a - N, k]
+            db = plane_distance(clip, eye, planes, b, k) if b < N else nd[b - N, k]
             ina = da >= 0.0
             inb = db >= 0.0
             if ina:
@@ -103,10 +104,10 @@ def _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided, d, nclip
             if ina != inb:
                 # new vertex on the plane; interpolate from the inside end for symmetry
                 if ina:
-                    _new_vertex(a, b, da / (da - db), clip, eye, var, back, d, nclip, neye,
+                    _new_vertex(a, b, da / (da - db), clip, eye, var, back, planes, nclip, neye,
                                 nvar, nback, nd, nv, two_sided)
                 else:
-                    _new_vertex(b, a, db / (db - da), clip, eye, var, back, d, nclip, neye,
+                    _new_vertex(b, a, db / (db - da), clip, eye, var, back, planes, nclip, neye,
                                 nvar, nback, nd, nv, two_sided)
                 nd[nv, k] = 0.0
                 tmp[nt] = N + nv
@@ -121,12 +122,12 @@ def _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided, d, nclip
 
 
 @njit(**_JIT)
-def clip_loops(clip, eye, var, back, two_sided, loops, starts, d, codes):
+def clip_loops(clip, eye, var, back, two_sided, loops, starts, planes, codes):
     """Clip whole polygons (vertex indices loops[starts[i]:starts[i + 1]]) for feedback:
     returns (out_loops, out_starts, source, nclip, neye, nvar, nback)."""
     N = clip.shape[0]
     P = starts.shape[0] - 1
-    m = d.shape[1]
+    m = 7 + planes.shape[0]
     maxn = 3
     for p in range(P):
         maxn = max(maxn, starts[p + 1] - starts[p])
@@ -156,8 +157,8 @@ def clip_loops(clip, eye, var, back, two_sided, loops, starts, d, codes):
         if count < 3 or andc != 0:
             continue
         if allc != 0:
-            count, nv = _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided, d,
-                                   nclip, neye, nvar, nback, nd, nv)
+            count, nv = _clip_loop(poly, count, allc, tmp, clip, eye, var, back, two_sided,
+                                   planes, nclip, neye, nvar, nback, nd, nv)
         if count < 3:
             continue
         for e in range(count):
@@ -171,14 +172,14 @@ def clip_loops(clip, eye, var, back, two_sided, loops, starts, d, codes):
 
 
 @njit(**_JIT)
-def clip_polygons(clip, eye, var, back, two_sided, tris, d, codes):
-    """Clip triangles against every plane of d.
+def clip_polygons(clip, eye, var, back, two_sided, tris, planes, codes):
+    """Clip triangles against the view volume and the user clip planes (planes).
 
     Returns (tris_out, source, nclip, neye, nvar, nback): output triangles index the
     original vertices (< N) or the new ones (N + j); source[i] is the input triangle."""
     N = clip.shape[0]
     T = tris.shape[0]
-    m = d.shape[1]
+    m = 7 + planes.shape[0]
     nclipped = 0
     keep = 0
     state = np.zeros(T, np.int8)        # 0 reject, 1 inside, 2 clip
@@ -215,8 +216,8 @@ def clip_polygons(clip, eye, var, back, two_sided, tris, d, codes):
             continue
         poly[0], poly[1], poly[2] = tris[t, 0], tris[t, 1], tris[t, 2]
         allc = codes[tris[t, 0]] | codes[tris[t, 1]] | codes[tris[t, 2]]
-        count, nv = _clip_loop(poly, 3, allc, tmp, clip, eye, var, back, two_sided, d, nclip,
-                               neye, nvar, nback, nd, nv)
+        count, nv = _clip_loop(poly, 3, allc, tmp, clip, eye, var, back, two_sided, planes,
+                               nclip, neye, nvar, nback, nd, nv)
         for e in range(1, count - 1):
             out[no, 0], out[no, 1], out[no, 2] = poly[0], poly[e], poly[e + 1]
             source[no] = t
@@ -225,11 +226,11 @@ def clip_polygons(clip, eye, var, back, two_sided, tris, d, codes):
 
 
 @njit(**_JIT)
-def clip_segments(clip, eye, var, back, two_sided, segs, d, codes):
+def clip_segments(clip, eye, var, back, two_sided, segs, planes, codes):
     """Clip line segments; returns (segs_out, source, nclip, neye, nvar, nback)."""
     N = clip.shape[0]
     L = segs.shape[0]
-    m = d.shape[1]
+    m = 7 + planes.shape[0]
     cap_v = 2 * L + 1
     nclip = np.empty((cap_v, 4), np.float64)
     neye = np.empty((cap_v, 4), np.float64)
@@ -253,7 +254,8 @@ def clip_segments(clip, eye, var, back, two_sided, segs, d, codes):
         t0, t1 = 0.0, 1.0
         ok = True
         for k in range(m):
-            da, db = d[a, k], d[b, k]
+            da = plane_distance(clip, eye, planes, a, k)
+            db = plane_distance(clip, eye, planes, b, k)
             if da < 0.0 and db < 0.0:
                 ok = False
                 break
@@ -268,12 +270,12 @@ def clip_segments(clip, eye, var, back, two_sided, segs, d, codes):
             continue
         na, nb_ = a, b
         if t0 > 0.0:
-            _new_vertex(a, b, t0, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, nv,
+            _new_vertex(a, b, t0, clip, eye, var, back, planes, nclip, neye, nvar, nback, nd, nv,
                         two_sided)
             na = N + nv
             nv += 1
         if t1 < 1.0:
-            _new_vertex(a, b, t1, clip, eye, var, back, d, nclip, neye, nvar, nback, nd, nv,
+            _new_vertex(a, b, t1, clip, eye, var, back, planes, nclip, neye, nvar, nback, nd, nv,
                         two_sided)
             nb_ = N + nv
             nv += 1

@@ -103,7 +103,7 @@ def draw(ctx, mode, batch, indices=None):
 # ---------------------------------------------------------------------------- points
 def _draw_points(ctx, vout, pts, setup):
     st = ctx.state
-    d, codes = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
+    codes = CL.outcodes(vout.clip, vout.eye, user_clip_planes(ctx))
     keep = codes[pts] == 0
     pts = pts[keep]
     if pts.size == 0:
@@ -135,10 +135,11 @@ def _point_size(ctx):
 def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=None,
                    win_z_offset=None, prim_of=None):
     st = ctx.state
-    d, codes = CL.plane_distances(clipc, eye, user_clip_planes(ctx))
+    planes = user_clip_planes(ctx)
+    codes = CL.outcodes(clipc, eye, planes)
     back = np.zeros((1, 4), np.float32)
     segs2, src, nclip, neye, nvar, _ = CL.clip_segments(clipc, eye, var, back, False,
-                                                       segs.astype(np.int64), d, codes)
+                                                       segs.astype(np.int64), planes, codes)
     if segs2.shape[0] == 0:
         return
     if nclip.shape[0]:
@@ -189,9 +190,10 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
 def _draw_polygons(ctx, mode, vout, prim, setup):
     st = ctx.state
     en = st.enabled
-    d, codes = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
+    planes = user_clip_planes(ctx)
+    codes = CL.outcodes(vout.clip, vout.eye, planes)
     tris, src, nclip, neye, nvar, nback = CL.clip_polygons(
-        vout.clip, vout.eye, vout.var, vout.back, vout.two_sided, prim.triangles, d, codes)
+        vout.clip, vout.eye, vout.var, vout.back, vout.two_sided, prim.triangles, planes, codes)
     if tris.shape[0] == 0 and prim.count == 0:
         return
     clipc, var, back = vout.clip, vout.var, vout.back
@@ -361,7 +363,7 @@ def _draw_polygon_outlines(ctx, vout, prim, win, front, flat, line_poly, point_p
         rows = prim.corners[sel]
         pol = prim.edge_polygon[sel]
         var, clipc, eye = _gather(vout, rows, ~front[pol], poly_prov[pol] if flat else None)
-        inside = CL.plane_distances(clipc, eye, user_clip_planes(ctx))[1] == 0
+        inside = CL.outcodes(clipc, eye, user_clip_planes(ctx)) == 0
         if not inside.any():
             return
         pwin = CL.window_coordinates(clipc, st.viewport, st.depth_range)

@@ -68,7 +68,8 @@ def draw(ctx, mode, batch, indices=None):
     n = batch.count if indices is None else len(indices)
     kind, prim = assembly.assemble(mode, n)
     idx = np.arange(batch.count) if indices is None else np.asarray(indices, np.int64)
-    d, codes = CL.plane_distances(vout.clip, vout.eye, user_clip_planes(ctx))
+    planes = user_clip_planes(ctx)
+    codes = CL.outcodes(vout.clip, vout.eye, planes)
     feedback = st.render_mode == C.GL_FEEDBACK
     texcoords = None
     if feedback and ctx.feedback_type in (C.GL_3D_COLOR_TEXTURE, C.GL_4D_COLOR_TEXTURE):
@@ -91,7 +92,7 @@ def draw(ctx, mode, batch, indices=None):
         return
     if kind == "lines":
         segs, src, nclip, _, nvar, _ = CL.clip_segments(vout.clip, vout.eye, var, _NO_BACK,
-                                                        False, idx[prim.segments], d, codes)
+                                                        False, idx[prim.segments], planes, codes)
         if segs.shape[0] == 0:
             return
         allc = np.concatenate([vout.clip, nclip])
@@ -115,7 +116,7 @@ def draw(ctx, mode, batch, indices=None):
     two = vout.two_sided
     out, ostarts, src, nclip, _, nvar, nback = CL.clip_loops(
         vout.clip, vout.eye, var, vout.back if two else _NO_BACK, two,
-        loops, starts, d, codes)
+        loops, starts, planes, codes)
     if len(src) == 0:
         return
     allc = np.concatenate([vout.clip, nclip])
