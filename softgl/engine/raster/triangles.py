@@ -339,6 +339,16 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
             sq, sr = _floor_div(B * SUBPIXEL, d)
             esq[e] = sq
             esr[e] = sr
+        if NV == 3:
+            # a fourth edge that every centre is inside: the row loops then run over four
+            # edges, a count LLVM knows (unrolled), for triangles and quadrilaterals alike
+            ekind[3] = 0
+            eq[3] = 0
+            er[3] = 0
+            esr[3] = 0
+            ed[3] = 1
+            esq[3] = 0
+            ecol[3] = 0
         ready = False
         for y in range(ra, rb + 1):
             empty = False
@@ -349,18 +359,18 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 xr = ca - 1
                 for x in range(ca, cb + 1):
                     inside = True
-                    for e in range(NV):
+                    for e in range(4):
                         inside = inside & (eq[e] + ecol[e] * (x - ca) >= 0)
                     xl = min(xl, x) if inside else xl
                     xr = x if inside else xr
-                for e in range(NV):
+                for e in range(4):
                     eq[e] += esq[e]
             else:
                 xl = xlo
                 xr = xhi
                 # (selects rather than branches: which way they go changes from edge to edge
                 # and row to row, and mispredicted branches cost more than the arithmetic)
-                for e in range(NV):
+                for e in range(4):
                     kind = ekind[e]
                     v = eq[e]
                     xl = max(xl, -v) if kind == 1 else xl
@@ -368,7 +378,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                     empty = empty | ((kind == 0) & (v < 0))
                 # step every edge to the next row: quotient and remainder, the carry
                 # branch-free
-                for e in range(NV):
+                for e in range(4):
                     r = er[e] + esr[e]
                     carry = r >= ed[e]
                     eq[e] += esq[e] + (1 if carry else 0)
@@ -434,6 +444,14 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 for k in range(4):
                     cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
                 o = np.uintp(xl)
+                if n == 1 and not depth_test and write_color:
+                    # one pixel (each row of a steep thin line): the vectorised loop's
+                    # checks and set-up cost more than the pixel
+                    w = inv_q0 if affine else 1.0 / qs
+                    p = FR.smooth_pixel(cs[0], cs[1], cs[2], cs[3], w, force_alpha)
+                    for k in range(nbuf):
+                        colors32[draw_bufs[k], y, o] = p
+                    continue
                 for i in range(n):
                     j = o + np.uintp(i)
                     if depth_test:
