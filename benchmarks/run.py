@@ -65,8 +65,14 @@ BARS = {
     ("lines_smooth", "llvmpipe-0t"): 1.0,
 }
 BLEND_FOG_BAR = 1.5     # fill_flat_blend_fog / fill_flat on softgl, same thread count
+# workloads also run on softgl with its per-pixel Phong shading (an extension Mesa lacks:
+# the lighting issue asks for it beside the per-vertex numbers); the mode's environment
+PHONG_WORKLOADS = ("mesh_lit",)
+PHONG = "softgl-phong"
+PHONG_ENVIRONMENT = {"SOFTGL_PHONG_SHADING": "blinn"}
 CLEARED_VARIABLES = ("GALLIUM_DRIVER", "LP_NUM_THREADS", "LIBGL_ALWAYS_SOFTWARE",
-                     "PYOPENGL_PLATFORM", "EGL_PLATFORM", "NUMBA_NUM_THREADS")
+                     "PYOPENGL_PLATFORM", "EGL_PLATFORM", "NUMBA_NUM_THREADS",
+                     "SOFTGL_PHONG_SHADING")
 
 
 def say(text=""):
@@ -83,9 +89,11 @@ class Runner:
 
     def environment(self, impl, setting, context):
         env = {k: v for k, v in os.environ.items() if k not in CLEARED_VARIABLES}
-        if impl == "softgl":
+        if impl in ("softgl", PHONG):
             env["NUMBA_NUM_THREADS"] = str(setting)
             env["PYTHONPATH"] = ROOT + os.pathsep + env.get("PYTHONPATH", "")
+            if impl == PHONG:
+                env.update(PHONG_ENVIRONMENT)
         else:
             env.update(MESA_CONFIGS[setting][0])
             if context == "egl":
@@ -128,14 +136,16 @@ class Runner:
     def child(self, impl, setting, workload, extra=(), timeout=None):
         """Run measure.py once; returns its result dict (or one with 'error')."""
         a = self.args
-        context = "softgl" if impl == "softgl" else (
+        soft = impl in ("softgl", PHONG)
+        context = "softgl" if soft else (
             "glut" if workload in workloads.NEEDS_ACCUM else "egl")
         try:
             env = self.environment(impl, setting, context)
         except RuntimeError as err:
             return {"error": str(err)}
-        python = sys.executable if impl == "softgl" else self.mesa_python
-        cmd = [python, os.path.join(HERE, "measure.py"), "--impl", impl, "--context", context,
+        python = sys.executable if soft else self.mesa_python
+        cmd = [python, os.path.join(HERE, "measure.py"), "--impl", "softgl" if soft else impl,
+               "--context", context,
                "--workload", workload, "--warmup", str(a.warmup), "--min-time", str(a.min_time),
                "--min-frames", str(a.min_frames), "--max-frames", str(a.max_frames), *extra]
         try:
@@ -286,15 +296,37 @@ def blend_fog_table(results, threads, mesa_configs):
                            "ratio", "bar"], rows)
 
 
+def phong_table(results, threads, mesa_configs):
+    """Per-pixel Phong shading beside per-vertex lighting: softgl's own cost of the mode,
+    and the Phong frame against Mesa's (per-vertex) frame of the same program."""
+    grouped, _ = pairs(threads, mesa_configs)
+    rows = []
+    for w in PHONG_WORKLOADS:
+        for t, cs in grouped or [(t, []) for t in threads]:
+            gouraud, phong = results.get((w, "softgl", t)), results.get((w, PHONG, t))
+            if ratio_of(phong, gouraud) is None:
+                continue
+            row = [f"`{w}`", f"softgl {t} thread{'s' if t > 1 else ''}",
+                   f"{gouraud['ms_median']:.4g}", f"{phong['ms_median']:.4g}",
+                   f"{ratio_of(phong, gouraud):.2f}"]
+            vs = [f"{MESA_LABELS[c]} {ratio_of(phong, results.get((w, 'mesa', c))):.2f}"
+                  for c in cs if ratio_of(phong, results.get((w, "mesa", c))) is not None]
+            rows.append(row + ["; ".join(vs) or "-"])
+    if not rows:
+        return ""
+    return markdown_table(["workload", "threads", "per-vertex ms", "Phong ms",
+                           "Phong / per-vertex", "Phong / Mesa per-vertex"], rows)
+
+
 def detail_table(results, wls, threads, mesa_configs):
     rows = []
     for w in wls:
-        for impl, settings in (("softgl", threads), ("mesa", mesa_configs)):
+        for impl, settings in (("softgl", threads), (PHONG, threads), ("mesa", mesa_configs)):
             for s in settings:
                 r = results.get((w, impl, s))
                 if r is None:
                     continue
-                label = f"softgl {s}t" if impl == "softgl" else s
+                label = {"softgl": f"softgl {s}t", PHONG: f"softgl Phong {s}t"}.get(impl, s)
                 if "error" in r:
                     rows.append([f"`{w}`", label, "error: " + r["error"][:160]] + [""] * 6)
                     continue
@@ -473,11 +505,15 @@ def main(argv=None):
         for w in wls:
             say(f"{w}: {workloads.describe(w)}")
             jobs = [("softgl", t) for t in threads] + [("mesa", c) for c in mesa_configs]
+            if w in PHONG_WORKLOADS:
+                jobs += [(PHONG, t) for t in threads]
             for impl, setting in jobs:
                 r = runner.measure(impl, setting, w)
                 results[(w, impl, setting)] = r
                 label = (f"softgl {setting} thread{'s' if setting > 1 else ''}"
-                         if impl == "softgl" else MESA_LABELS[setting])
+                         if impl == "softgl" else MESA_LABELS.get(setting, ""))
+                if impl == PHONG:
+                    label = f"softgl Phong {setting} thread{'s' if setting > 1 else ''}"
                 if "error" in r:
                     say(f"  {label:<28} ERROR {r['error'][:400]}")
                     continue
@@ -495,6 +531,7 @@ def main(argv=None):
 
     ratios = ratio_table(results, wls, threads, mesa_configs, args.max_foreign)
     blend = blend_fog_table(results, threads, mesa_configs)
+    phong = phong_table(results, threads, mesa_configs)
     details = detail_table(results, wls, threads, mesa_configs)
     prof = profile_table(profiles) if profiles else ""
     legend = LEGEND.format(cores=CORES, maxf=100 * args.max_foreign, warmup=args.warmup)
@@ -505,6 +542,9 @@ def main(argv=None):
     if blend:
         say()
         say(blend)
+    if phong:
+        say()
+        say(phong)
     if prof:
         say()
         say(prof)
@@ -522,6 +562,7 @@ def main(argv=None):
         write_markdown(args.md, meta, [
             ("Ratios", ratios + "\n\n" + legend),
             ("Blending + fog against plain fill (softgl's own ratio)", blend),
+            ("Per-pixel Phong shading (softgl extension) beside per-vertex lighting", phong),
             ("Every run", details + "\n\nfirst frame = the cold one in a fresh process "
              "(softgl: Numba kernels loaded from the cache, or compiled when the sources "
              "changed; llvmpipe: shader compilation)."),

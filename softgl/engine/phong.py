@@ -23,7 +23,7 @@ materials travel in the fragment kernels' float array fsf, from
 fragment_state.LIGHTING_BASE on, in the layout below.
 """
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from softgl.GL import constants as C
 from softgl.engine import fragment_state as F
@@ -76,10 +76,8 @@ def vertex_varyings(ctx, batch, eye, modelview, var, layout):
         var[:, layout.secondary:layout.secondary + 4] = 0.0
     var[:, s + EYE:s + EYE + 3] = eye[:, :3]
     nmat, _ = LT.normal_matrix(modelview)
-    normal = np.asarray(batch.normal, np.float32).reshape(-1, 3) @ nmat.T
-    with np.errstate(all="ignore"):
-        normal /= np.sqrt((normal * normal).sum(axis=1, keepdims=True))
-    var[:, s + NORMAL:s + NORMAL + 3] = normal
+    unit_eye_normals(np.ascontiguousarray(batch.normal, np.float32).reshape(-1, 3), nmat,
+                     var, s + NORMAL)
     var[:, s + FACE] = 0.0
     if not ctx.state.light_model_two_side:
         return None
@@ -87,6 +85,21 @@ def vertex_varyings(ctx, batch, eye, modelview, var, layout):
     back[:, s + NORMAL:s + NORMAL + 3] *= -1.0
     back[:, s + FACE] = 1.0
     return back
+
+
+@njit(parallel=True, **_JIT)
+def unit_eye_normals(normal, nmat, var, col):
+    """var[:, col:col + 3] = the unit eye-space normals nmat n / |nmat n|, in parallel over
+    the vertices (one normal row: the same for all).  (NumPy's matmul here went to a BLAS
+    whose threads kept spinning on the cores after it, slowing the rasterizer after it.)"""
+    n = var.shape[0]
+    last = normal.shape[0] - 1
+    for i in prange(n):
+        nx, ny, nz = LT.eye_normal(normal, min(np.int64(i), last), nmat, np.float32(1.0),
+                                   LT.NORMALIZE)
+        var[i, col] = nx
+        var[i, col + 1] = ny
+        var[i, col + 2] = nz
 
 
 def pack(ctx, layout, fsi, fsf):
