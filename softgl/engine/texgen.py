@@ -13,9 +13,11 @@ mode replaces the vertex's coordinate:
 
 n is the normal transformed to eye coordinates as lighting uses it (inverse transpose of
 the modelview, then GL_NORMALIZE or GL_RESCALE_NORMAL).  Then the unit's GL_TEXTURE
-matrix multiplies (s, t, r, q).  Vectorised with NumPy over the whole batch.
+matrix multiplies (s, t, r, q).  Vectorised with NumPy over the whole batch; the products
+with matrices and planes compiled (rows_times).
 """
 import numpy as np
+from numba import njit, prange
 
 from softgl.GL import constants as C
 from softgl.engine import lighting
@@ -24,12 +26,32 @@ GEN_CAPS = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEX
 _IDENTITY = np.identity(4)
 
 
+@njit(cache=True, error_model="numpy", nogil=True, parallel=True)
+def rows_times(a, m):
+    """a @ m.T for an (n, k) array of rows and an (r, k) matrix, compiled and parallel over
+    the rows.  (NumPy's matmul would call a BLAS whose threads keep spinning on the cores
+    after it, slowing the rasterizer that follows.)"""
+    n = a.shape[0]
+    out = np.empty((n, m.shape[0]), np.float64)
+    for i in prange(n):
+        for r in range(m.shape[0]):
+            s = 0.0
+            for c in range(m.shape[1]):
+                s += m[r, c] * a[i, c]
+            out[i, r] = s
+    return out
+
+
+def _plane(p):
+    return np.asarray(p, np.float64).reshape(1, 4)
+
+
 def eye_normals(ctx, batch, modelview):
     """(n, 3) eye-space normals of a batch, normalised or rescaled as the state says."""
     n = batch.count
     nmat, scale = lighting.normal_matrix(modelview)
     normal = np.broadcast_to(np.asarray(batch.normal, np.float64).reshape(-1, 3), (n, 3))
-    ne = normal @ nmat.astype(np.float64).T
+    ne = rows_times(normal, nmat.astype(np.float64))
     en = ctx.state.enabled
     if en[C.GL_NORMALIZE]:
         with np.errstate(all="ignore"):
@@ -73,9 +95,9 @@ def texture_coordinates(ctx, unit, batch, eye, modelview):
             g = tu.gen[i]
             mode = g.mode
             if mode == C.GL_OBJECT_LINEAR:
-                tc[:, i] = batch.position @ np.asarray(g.object_plane, np.float64)
+                tc[:, i] = rows_times(batch.position, _plane(g.object_plane))[:, 0]
             elif mode == C.GL_EYE_LINEAR:
-                tc[:, i] = eye @ np.asarray(g.eye_plane, np.float64)
+                tc[:, i] = rows_times(eye, _plane(g.eye_plane))[:, 0]
             else:
                 if ne is None:
                     ne = eye_normals(ctx, batch, modelview)
@@ -94,5 +116,5 @@ def texture_coordinates(ctx, unit, batch, eye, modelview):
                     tc[:, i] = sphere[i]
     m = ctx.texture_matrix[unit].top
     if not np.array_equal(m, _IDENTITY):
-        tc = tc @ np.asarray(m, np.float64).T
+        tc = rows_times(tc, np.asarray(m, np.float64))
     return tc
