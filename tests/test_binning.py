@@ -50,3 +50,45 @@ def test_bands_hold_their_primitives_in_order(nchunks):
     for b in range(nbands):
         assert ids[offsets[b]:offsets[b + 1]].tolist() == expected[b]
     assert sum(len(e) for e in expected) > T      # some primitives are in several bands
+
+
+@pytest.mark.parametrize("width,flat", [(1.0, False), (3.0, True), (2.5, False)])
+def test_lines_binned_before_setup_draw_as_one_band(gl, width, flat):
+    """Aliased lines on several bands are binned as segments and set up in band order
+    (pipeline._draw_segments); blended and crossing each other and the band borders,
+    they must give the pixels of one band (one thread) bit for bit."""
+    import numba
+
+    rng = np.random.default_rng(11)
+    n = 400
+    pos = rng.uniform(-1.1, 1.1, (2 * n, 2))
+    pos[::7] = np.nan                             # segments that are not drawn
+    col = rng.uniform(0, 1, (2 * n, 4))
+
+    def draw():
+        gl.glClearColor(0.2, 0.1, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glShadeModel(gl.GL_FLAT if flat else gl.GL_SMOOTH)
+        gl.glLineWidth(width)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glVertexPointer(2, gl.GL_DOUBLE, 0, pos)
+        gl.glColorPointer(4, gl.GL_DOUBLE, 0, col)
+        gl.glDrawArrays(gl.GL_LINES, 0, 2 * n)
+        data = gl.glReadPixels(0, 0, 64, 64, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        return np.frombuffer(data, np.uint8).reshape(64, 64, 4).copy()
+
+    threads = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        assert RT.band_height(64) == 64
+        one_band = draw()
+        numba.set_num_threads(2)
+        assert RT.band_height(64) < 64
+        bands = draw()
+    finally:
+        numba.set_num_threads(threads)
+    assert len(np.unique(one_band.reshape(-1, 4), axis=0)) > 200     # many lines drawn
+    assert np.array_equal(bands, one_band)

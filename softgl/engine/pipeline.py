@@ -176,14 +176,25 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
             ok = np.isfinite(a).all(1) & np.isfinite(b).all(1) & (a != b).any(1)
         prim_of = np.asarray(prim_of)[ok]
     setup.raster_call(kind, prim_of)
+    bins = None
+    if RT.band_height(ctx.framebuffer.height) < ctx.framebuffer.height and \
+            setup.fsi.shape[0] <= fragment_state.FSI_SIZE:
+        # several bands (threads): the segments are binned and made quads in the order of
+        # the bands, so that each band's quads lie together in memory.  (Quads made in
+        # submission order put a band's at scattered rows, and the rasterizer waited on
+        # memory for each: thin lines 52 -> 38 ms on 2 threads.)  Not while the inspector
+        # watches a pixel: it names primitives by their index.
+        offsets, entries = RT.bin_for(setup.target, win, segs2, setup.fsi, width / 2 + 1.0)
+        segs2, lprov = segs2[entries], lprov[entries]
+        bins = (offsets, np.arange(entries.shape[0], dtype=np.int32))
     qwin, qvar, qtris = LS.line_quads(win, var, segs2, width, ctx.framebuffer.height,
-                                      flat_colors, lprov)
+                                      flat_colors, lprov, bins is None)
     if qtris.shape[0] == 0:
         return
     tflags = np.full(qtris.shape[0], RT.NOT_POLYGON, np.int32)
     RT.draw_triangles(setup.target, qwin, qvar, np.zeros((1, 4), np.float32), qtris, tflags,
                       np.zeros(qtris.shape[0], np.int32), (0.0, 0.0), setup.fsi, setup.fsf,
-                      setup.stipple, setup.tex_args)
+                      setup.stipple, setup.tex_args, bins)
 
 
 # ---------------------------------------------------------------------------- polygons

@@ -50,10 +50,11 @@ def snap(v):
 
 
 @njit(inline="always", **_JIT)
-def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi):
-    """The bands (first, last) that primitive t's bounding box overlaps; first > last when
-    it misses the window (or the scissor box) or has a NaN or infinite coordinate.  band_of: the band
-    of each row (a table: a division per primitive cost more than the rest)."""
+def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin):
+    """The bands (first, last) that primitive t's bounding box, grown by margin pixels,
+    overlaps; first > last when it misses the window (or the scissor box) or has a NaN or
+    infinite coordinate.  band_of: the band of each row (a table: a division per
+    primitive cost more than the rest)."""
     y0 = np.inf
     y1 = -np.inf
     x0 = np.inf
@@ -70,6 +71,10 @@ def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi):
         x1 = max(x1, x)
     if not finite:
         return 1, 0
+    y0 -= margin
+    y1 += margin
+    x0 -= margin
+    x1 += margin
     r0 = max(np.int64(np.floor(y0 - 0.5)), ylo)
     r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1)
     if r1 < r0 or x1 < xlo or x0 > xhi:
@@ -78,8 +83,9 @@ def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi):
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks):
-    """Assign primitives to the bands of rows their bounding boxes overlap, in order.
+def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks, margin=0.0):
+    """Assign primitives to the bands of rows their bounding boxes (grown by margin
+    pixels: line segments binned before they become quads) overlap, in order.
 
     Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]].  The primitives
     are taken in nchunks runs in parallel (one per thread: the pass is mostly waiting on
@@ -92,7 +98,7 @@ def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks):
         ids = np.empty(P, np.int32)
         m = 0
         for t in range(P):
-            first, last = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi)
+            first, last = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
             if first <= last:
                 ids[m] = t
                 m += 1
@@ -109,7 +115,7 @@ def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks):
         t0 = c * step
         t1 = min(P, t0 + step)
         for t in range(t0, t1):
-            f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi)
+            f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
             first[t], last[t] = f, l
         # (counted in the thread's own array: the rows of counts share cache lines, and
         # the threads writing them in turn cost more than the pass)
@@ -578,22 +584,28 @@ def band_height(height):
     return max(BAND_HEIGHT, -(-height // bands))
 
 
+def bin_for(target, win, prims, fsi, margin=0.0):
+    """bin_rows for the target's bands and fsi's scissor box: (offsets, ids)."""
+    H = target[1].shape[1]
+    W = target[1].shape[2]
+    bh = band_height(H)
+    return bin_rows(win, prims, bh, (H + bh - 1) // bh, max(0, int(fsi[F.SCISSOR_X0])),
+                    max(0, int(fsi[F.SCISSOR_Y0])), min(W, int(fsi[F.SCISSOR_X1])),
+                    min(H, int(fsi[F.SCISSOR_Y1])), numba.get_num_threads(), margin)
+
+
 def draw_triangles(target, win, var, back, prims, tflags, tprov, offset, fsi, fsf, stipple,
-                   tex_args):
+                   tex_args, bins=None):
     """Rasterize triangles (prims (T, 3)) or convex quadrilaterals (prims (T, 4)) given in
     window coordinates into the target framebuffer arrays.
 
-    target: (colors, colors32, depth, stencil, draw_bufs); offset: (factor, units)."""
+    target: (colors, colors32, depth, stencil, draw_bufs); offset: (factor, units);
+    bins: (offsets, ids) when the caller binned the primitives already (bin_for)."""
     if prims.shape[0] == 0:
         return
     colors, colors32, depth, stencil, draw_bufs = target
-    H = colors32.shape[1]
-    W = colors32.shape[2]
-    bh = band_height(H)
-    nbands = (H + bh - 1) // bh
-    offsets, ids = bin_rows(win, prims, bh, nbands, max(0, int(fsi[F.SCISSOR_X0])),
-                            max(0, int(fsi[F.SCISSOR_Y0])), min(W, int(fsi[F.SCISSOR_X1])),
-                            min(H, int(fsi[F.SCISSOR_Y1])), numba.get_num_threads())
+    bh = band_height(colors32.shape[1])
+    offsets, ids = bin_for(target, win, prims, fsi) if bins is None else bins
     if ids.shape[0] == 0:
         return
     raster_triangles(bh, offsets, ids, win, var, back, prims, tflags, tprov,
