@@ -25,8 +25,8 @@ def reference_bins(win, prims, band_height, nbands, xlo, ylo, xhi, yhi):
     return bins
 
 
-@pytest.mark.parametrize("nchunks", [1, 2, 3, 7])
-def test_bands_hold_their_primitives_in_order(nchunks):
+@pytest.mark.parametrize("nchunks,nbands", [(1, 8), (2, 8), (3, 8), (7, 8), (1, 1), (2, 1)])
+def test_bands_hold_their_primitives_in_order(nchunks, nbands):
     rng = np.random.default_rng(5)
     n = 40000
     win = np.zeros((n, 4))
@@ -43,13 +43,14 @@ def test_bands_hold_their_primitives_in_order(nchunks):
     k = small.sum()
     prims[small, 1] = n + np.arange(k)
     prims[small, 2] = n + k + np.arange(k)
-    band_height, nbands = 16, 8                  # the last band takes the rows below it too
+    band_height = 16 if nbands > 1 else 300       # the last band takes the rows below it too
     offsets, ids = RT.bin_rows(win2, prims, band_height, nbands, 10, 5, 250, 200, nchunks)
     expected = reference_bins(win2, prims, band_height, nbands, 10, 5, 250, 200)
     assert offsets[0] == 0 and offsets.shape == (nbands + 1,)
     for b in range(nbands):
         assert ids[offsets[b]:offsets[b + 1]].tolist() == expected[b]
-    assert sum(len(e) for e in expected) > T      # some primitives are in several bands
+    if nbands > 1:
+        assert sum(len(e) for e in expected) > T  # some primitives are in several bands
 
 
 @pytest.mark.parametrize("width,flat", [(1.0, False), (3.0, True), (2.5, False)])

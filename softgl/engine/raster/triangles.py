@@ -82,49 +82,90 @@ def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin):
     return np.int64(band_of[r0]), np.int64(band_of[r1])
 
 
-@njit(cache=True, error_model="numpy", parallel=True)
 def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks, margin=0.0):
     """Assign primitives to the bands of rows their bounding boxes (grown by margin
     pixels: line segments binned before they become quads) overlap, in order.
 
-    Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]].  The primitives
-    are taken in nchunks runs in parallel (one per thread: the pass is mostly waiting on
-    the vertex reads); run c's entries of a band follow run c - 1's, so the order holds."""
-    P = prims.shape[0]
-    band_of = np.empty(max(yhi, 1), np.int16)        # rows ylo .. yhi - 1 are looked up
+    Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]].  Large draws are
+    taken in nchunks runs in parallel (one per thread: the pass is mostly waiting on the
+    vertex reads); run c's entries of a band follow run c - 1's, so the order holds.
+    Small ones in one run without a parallel region, which costs more than they do."""
+    if nbands == 1:
+        return _one_band(win, prims, xlo, ylo, xhi, yhi, float(margin))
+    runs = max(1, min(nchunks, prims.shape[0] // 4096))
+    if runs == 1:
+        return _bin_one_run(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, float(margin))
+    return _bin_runs(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, float(margin), runs)
+
+
+@njit(**_JIT)
+def _band_table(band_height, nbands, yhi):
+    """The band of each row 0 .. yhi - 1 (a table: a division per primitive cost more
+    than the rest of _band_range)."""
+    band_of = np.empty(max(yhi, 1), np.int16)
     for r in range(band_of.shape[0]):
         band_of[r] = min(r // band_height, nbands - 1)
-    if nbands == 1:                 # one band (one thread): the survivors, in one pass
-        ids = np.empty(P, np.int32)
-        m = 0
-        for t in range(P):
-            first, last = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
-            if first <= last:
-                ids[m] = t
-                m += 1
-        offsets = np.zeros(2, np.int64)
-        offsets[1] = m
-        return offsets, ids[:m]
-    C = max(1, min(nchunks, P // 4096))             # (tiny draws: one run)
+    return band_of
+
+
+@njit(**_JIT)
+def _one_band(win, prims, xlo, ylo, xhi, yhi, margin):
+    """bin_rows for one band (one thread): the survivors, in one pass."""
+    P = prims.shape[0]
+    band_of = np.zeros(max(yhi, 1), np.int16)
+    ids = np.empty(P, np.int32)
+    m = 0
+    for t in range(P):
+        first, last = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
+        if first <= last:
+            ids[m] = t
+            m += 1
+    offsets = np.zeros(2, np.int64)
+    offsets[1] = m
+    return offsets, ids[:m]
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def _bin_runs(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, margin, C):
+    """bin_rows for several bands in C runs in parallel."""
+    P = prims.shape[0]
+    band_of = _band_table(band_height, nbands, yhi)
     step = -(-P // C)
     # (16-bit band numbers: the two passes read and write less)
     first = np.empty(P, np.int16)
     last = np.empty(P, np.int16)
     counts = np.zeros((C, nbands), np.int64)
     for c in prange(C):
-        t0 = c * step
-        t1 = min(P, t0 + step)
-        for t in range(t0, t1):
-            f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
-            first[t], last[t] = f, l
-        # (counted in the thread's own array: the rows of counts share cache lines, and
-        # the threads writing them in turn cost more than the pass)
-        cnt = np.zeros(nbands, np.int64)
-        for t in range(t0, t1):
-            for bnd in range(first[t], last[t] + 1):
-                cnt[bnd] += 1
-        counts[c] = cnt
-    # where each run's entries of each band start: bands in order, runs in order inside
+        counts[c] = _band_counts(win, prims, band_of, xlo, ylo, xhi, yhi, margin, c * step,
+                                 min(P, c * step + step), first, last, nbands)
+    offsets, fill = _run_starts(counts)
+    ids = np.empty(offsets[-1], np.int32)
+    for c in prange(C):
+        _band_fill(first, last, c * step, min(P, c * step + step), fill[c], ids)
+    return offsets, ids
+
+
+@njit(**_JIT)
+def _bin_one_run(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, margin):
+    """bin_rows for several bands in one run, without a parallel region."""
+    P = prims.shape[0]
+    band_of = _band_table(band_height, nbands, yhi)
+    first = np.empty(P, np.int16)
+    last = np.empty(P, np.int16)
+    counts = np.empty((1, nbands), np.int64)
+    counts[0] = _band_counts(win, prims, band_of, xlo, ylo, xhi, yhi, margin, 0, P, first,
+                             last, nbands)
+    offsets, fill = _run_starts(counts)
+    ids = np.empty(offsets[-1], np.int32)
+    _band_fill(first, last, 0, P, fill[0], ids)
+    return offsets, ids
+
+
+@njit(**_JIT)
+def _run_starts(counts):
+    """From the counts per (run, band): the bands' offsets, and where each run's entries
+    of each band start (bands in order, runs in order inside)."""
+    C, nbands = counts.shape
     fill = np.empty((C, nbands), np.int64)
     offsets = np.zeros(nbands + 1, np.int64)
     m = 0
@@ -134,14 +175,33 @@ def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks, margi
             fill[c, bnd] = m
             m += counts[c, bnd]
     offsets[nbands] = m
-    ids = np.empty(m, np.int32)
-    for c in prange(C):
-        at = fill[c].copy()                        # (the thread's own, as above)
-        for t in range(c * step, min(P, c * step + step)):
-            for bnd in range(first[t], last[t] + 1):
-                ids[at[bnd]] = t
-                at[bnd] += 1
-    return offsets, ids
+    return offsets, fill
+
+
+@njit(inline="always", **_JIT)
+def _band_counts(win, prims, band_of, xlo, ylo, xhi, yhi, margin, t0, t1, first, last, nbands):
+    """bin_rows' first pass over primitives t0 .. t1 - 1: their bands into first / last,
+    and the count per band (in the run's own array: rows of one shared array share cache
+    lines, and threads writing them in turn cost more than the pass)."""
+    for t in range(t0, t1):
+        f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
+        first[t], last[t] = f, l
+    cnt = np.zeros(nbands, np.int64)
+    for t in range(t0, t1):
+        for bnd in range(first[t], last[t] + 1):
+            cnt[bnd] += 1
+    return cnt
+
+
+@njit(inline="always", **_JIT)
+def _band_fill(first, last, t0, t1, start, ids):
+    """bin_rows' second pass over primitives t0 .. t1 - 1: each into its bands' lists,
+    from the run's start positions (copied: the run's own, as above)."""
+    at = start.copy()
+    for t in range(t0, t1):
+        for bnd in range(first[t], last[t] + 1):
+            ids[at[bnd]] = t
+            at[bnd] += 1
 
 
 @njit(inline="always", **_JIT)
