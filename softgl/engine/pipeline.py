@@ -182,8 +182,8 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
         # several bands (threads): the segments are binned and made quads in the order of
         # the bands, so that each band's quads lie together in memory.  (Quads made in
         # submission order put a band's at scattered rows, and the rasterizer waited on
-        # memory for each: thin lines 52 -> 38 ms on 2 threads.)  Not while the inspector
-        # watches a pixel: it names primitives by their index.
+        # memory for each: 100k thin lines on 2 threads, raster 52 -> 37 ms, setup 10 -> 14.)
+        # Not while the inspector watches a pixel: it names primitives by their index.
         offsets, entries = RT.bin_for(setup.target, win, segs2, setup.fsi, width / 2 + 1.0)
         segs2, lprov = segs2[entries], lprov[entries]
         bins = (offsets, np.arange(entries.shape[0], dtype=np.int32))
