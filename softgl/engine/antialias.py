@@ -279,22 +279,13 @@ def bin_rows(first_row, last_row, band_height, nbands):
     """Assign primitives to the bands their row ranges overlap, in submission order.
     Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]]."""
     P = first_row.shape[0]
-    counts = np.zeros(nbands + 1, np.int64)
+    first = np.ones(P, np.int16)            # (first > last: in no band)
+    last = np.zeros(P, np.int16)
     for p in range(P):
-        if last_row[p] < first_row[p]:
-            continue
-        for bnd in range(first_row[p] // band_height, last_row[p] // band_height + 1):
-            counts[bnd + 1] += 1
-    offsets = np.cumsum(counts)
-    fill = offsets[:-1].copy()
-    ids = np.empty(offsets[-1], np.int32)
-    for p in range(P):
-        if last_row[p] < first_row[p]:
-            continue
-        for bnd in range(first_row[p] // band_height, last_row[p] // band_height + 1):
-            ids[fill[bnd]] = p
-            fill[bnd] += 1
-    return offsets, ids
+        if last_row[p] >= first_row[p]:
+            first[p] = first_row[p] // band_height
+            last[p] = last_row[p] // band_height
+    return RT.band_lists(first, last, nbands)
 
 
 @njit(inline="always", **_JIT)

@@ -168,14 +168,6 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
                              np.full(segs2.shape[0], bool(flat_colors)), lprov, width,
                              setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
         return
-    if prim_of is not None and setup.fsi.shape[0] > fragment_state.FSI_SIZE:
-        # (inspector) line_quads makes a quad of each segment it keeps: finite, length > 0
-        a = win[segs2[:, 0], :2].astype(np.float32)
-        b = win[segs2[:, 1], :2].astype(np.float32)
-        with np.errstate(all="ignore"):
-            ok = np.isfinite(a).all(1) & np.isfinite(b).all(1) & (a != b).any(1)
-        prim_of = np.asarray(prim_of)[ok]
-    setup.raster_call(kind, prim_of)
     bins = None
     if RT.band_height(ctx.framebuffer.height) < ctx.framebuffer.height and \
             setup.fsi.shape[0] <= fragment_state.FSI_SIZE:
@@ -187,8 +179,11 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
         offsets, entries = RT.bin_for(setup.target, win, segs2, setup.fsi, width / 2 + 1.0)
         segs2, lprov = segs2[entries], lprov[entries]
         bins = (offsets, np.arange(entries.shape[0], dtype=np.int32))
-    qwin, qvar, qtris = LS.line_quads(win, var, segs2, width, ctx.framebuffer.height,
-                                      flat_colors, lprov, bins is None)
+    qwin, qvar, qtris, kept = LS.line_quads(win, var, segs2, width, ctx.framebuffer.height,
+                                            flat_colors, lprov, bins is None)
+    # (the inspector: the quads are the segments line_quads kept)
+    setup.raster_call(kind, None if prim_of is None or bins is not None
+                      else np.asarray(prim_of)[kept])
     if qtris.shape[0] == 0:
         return
     tflags = np.full(qtris.shape[0], RT.NOT_POLYGON, np.int32)

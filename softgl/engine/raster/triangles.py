@@ -53,8 +53,7 @@ def snap(v):
 def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin):
     """The bands (first, last) that primitive t's bounding box, grown by margin pixels,
     overlaps; first > last when it misses the window (or the scissor box) or has a NaN or
-    infinite coordinate.  band_of: the band of each row (a table: a division per
-    primitive cost more than the rest)."""
+    infinite coordinate.  band_of: the band of each row (_band_table)."""
     y0 = np.inf
     y1 = -np.inf
     x0 = np.inf
@@ -152,12 +151,20 @@ def _bin_one_run(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, margin):
     band_of = _band_table(band_height, nbands, yhi)
     first = np.empty(P, np.int16)
     last = np.empty(P, np.int16)
+    for t in range(P):
+        first[t], last[t] = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
+    return band_lists(first, last, nbands)
+
+
+@njit(**_JIT)
+def band_lists(first, last, nbands):
+    """(offsets, ids) from each primitive's first and last band (first > last: in none),
+    in one run; band b holds ids[offsets[b]:offsets[b + 1]], in submission order."""
     counts = np.empty((1, nbands), np.int64)
-    counts[0] = _band_counts(win, prims, band_of, xlo, ylo, xhi, yhi, margin, 0, P, first,
-                             last, nbands)
+    counts[0] = _count_bands(first, last, 0, first.shape[0], nbands)
     offsets, fill = _run_starts(counts)
     ids = np.empty(offsets[-1], np.int32)
-    _band_fill(first, last, 0, P, fill[0], ids)
+    _band_fill(first, last, 0, first.shape[0], fill[0], ids)
     return offsets, ids
 
 
@@ -184,8 +191,13 @@ def _band_counts(win, prims, band_of, xlo, ylo, xhi, yhi, margin, t0, t1, first,
     and the count per band (in the run's own array: rows of one shared array share cache
     lines, and threads writing them in turn cost more than the pass)."""
     for t in range(t0, t1):
-        f, l = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
-        first[t], last[t] = f, l
+        first[t], last[t] = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
+    return _count_bands(first, last, t0, t1, nbands)
+
+
+@njit(inline="always", **_JIT)
+def _count_bands(first, last, t0, t1, nbands):
+    """How many of primitives t0 .. t1 - 1 each band holds."""
     cnt = np.zeros(nbands, np.int64)
     for t in range(t0, t1):
         for bnd in range(first[t], last[t] + 1):
