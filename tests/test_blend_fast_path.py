@@ -112,6 +112,25 @@ def _pair_mismatches():
     return bad
 
 
+@njit(cache=False)
+def _over_constant_mismatches():
+    """over_constant (the source terms precomputed) against over_pixel for every source
+    value x (in r, g and b), destination value y (all four channels) and alpha sa."""
+    bad = 0
+    for x in range(256):
+        for sa in range(256):
+            fd, k_rb, k_ga = B.over_constant_terms(x, x, x, sa)
+            for y in range(256):
+                d = np.uint32(y | (y << 8) | (y << 16) | (y << 24))
+                if B.over_constant(d, fd, k_rb, k_ga) != B.over_pixel(d, x, x, x, sa, False):
+                    bad += 1
+    return bad
+
+
+def test_over_constant_equals_over_pixel():
+    assert _over_constant_mismatches() == 0
+
+
 def test_over_pixel_two_channels_per_lane_is_exact():
     """The packed arithmetic of over_pixel (two channels per 32-bit lane, no saturation)
     equals the channel-wise blend for all 2^24 combinations."""

@@ -217,6 +217,35 @@ def over_pixel(d, r, g, b, sa, force_alpha):
     return U32(p | U32(0xFF000000)) if force_alpha else p
 
 
+_HIGH_BYTES = U32(0xFF00FF00)    # channels 1 and 3
+
+
+@njit(inline="always", **_JIT)
+def over_constant_terms(r, g, b, sa):
+    """over_pixel for one source colour (unorm8 r, g, b, sa) at many pixels, the part that
+    does not depend on the pixel: (255 - sa, then for each pair of channels the rounding
+    constant 128 plus the source term shifted into the high byte of its half).  See
+    over_constant."""
+    src_rb = mul_unorm8_pair(U32(U32(r) | U32(U32(b) << 16)), sa)
+    src_ga = mul_unorm8_pair(U32(U32(g) | U32(U32(sa) << 16)), sa)
+    return (U32(255 - sa), U32(U32(0x00800080) + U32(src_rb << 8)),
+            U32(U32(0x00800080) + U32(src_ga << 8)))
+
+
+@njit(inline="always", **_JIT)
+def over_constant(d, fd, k_rb, k_ga):
+    """over_pixel(d, r, g, b, sa, False) with over_constant_terms(r, g, b, sa) = fd, k_rb,
+    k_ga, in fewer operations: the source term is added before the final shift instead
+    of after it.  Exact, since a half t + (t >> 8) + 128 = 256 q + s (s < 256) plus
+    256 src stays below 65536 because q + src, the blended channel, is at most 255 (the
+    bound over_pixel relies on too)."""
+    t = U32(U32(d & _LOW_BYTES) * fd)
+    rb = U32(U32(U32(U32(t + U32(U32(t >> 8) & _LOW_BYTES)) + k_rb) >> 8) & _LOW_BYTES)
+    u = U32(U32(U32(d >> 8) & _LOW_BYTES) * fd)
+    ga = U32(U32(U32(u + U32(U32(u >> 8) & _LOW_BYTES)) + k_ga) & _HIGH_BYTES)
+    return U32(rb | ga)
+
+
 @njit(**_JIT)
 def blend_over(row32, x0, n, rgba, mask, force_alpha):
     """blend_logic_write_general for is_over_blend, as a loop that LLVM vectorises."""

@@ -318,23 +318,23 @@ def span_depth(zs, zx, i):
 
 @njit(inline="always", **_JIT)
 def depth_masks(depth_test, depth_write):
-    """fused_depth's form of the depth state, fixed for a draw: (pass_all, keep), all ones
-    when the test is off (every fragment passes) and when nothing is stored (the buffer
-    keeps its value); else 0."""
-    ones = np.uint32(0xFFFFFFFF)
-    return (np.uint32(0) if depth_test else ones,
-            np.uint32(0) if (depth_test and depth_write) else ones)
+    """fused_depth's form of the depth state, fixed for a draw: (pass_all, keep).  pass_all
+    is 0x7FFFFFFF when the test is off (every fragment passes), keep all ones when nothing
+    is stored (the buffer keeps its value); else 0."""
+    return (np.uint32(0) if depth_test else np.uint32(0x7FFFFFFF),
+            np.uint32(0) if (depth_test and depth_write) else np.uint32(0xFFFFFFFF))
 
 
 @njit(inline="always", **_JIT)
 def fused_depth(z, zb, pass_all, keep):
     """The GL_LESS depth test of the fused loops without branches: (whether the fragment
     passes, the depth to store back), the state as depth_masks gives it.  Depths have
-    framebuffer.DEPTH_BITS = 24 bits, so z < (zb | all ones) always holds and
-    min(z | all ones, zb) is zb.  Bit operations, because a select on a flag, even a
-    loop-invariant one, kept LLVM from vectorising the loop as well (one draw: 132 ->
-    112 ms)."""
-    return z < np.uint32(zb | pass_all), min(np.uint32(z | keep), zb)
+    framebuffer.DEPTH_BITS = 24 bits, so z < (zb | 0x7FFFFFFF) always holds and
+    min(z | all ones, zb) is zb; below 2^31 a signed comparison is the unsigned one, and
+    AVX2 has it as one instruction (the unsigned one takes two).  Bit operations, because
+    a select on a flag, even a loop-invariant one, kept LLVM from vectorising the loop as
+    well (one draw: 132 -> 112 ms)."""
+    return (np.int32(z) < np.int32(zb | pass_all)), min(np.uint32(z | keep), zb)
 
 
 @njit(inline="always", **_JIT)

@@ -317,6 +317,7 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     polygon_blend = blend_varyings and FR.fog_blend_path(fsi, nbuf, True)
     line_blend = blend_varyings and FR.fog_blend_path(fsi, nbuf, False)
     over = BL.is_over_blend(fsi)
+    alpha_ones = np.uint32(0xFF000000) if force_alpha else np.uint32(0)
     pass_all, keep_depth = FR.depth_masks(depth_test, depth_write)
     fog = FR.fog_terms(fsi, fsf)
     X = np.empty(4, np.int64)
@@ -506,6 +507,18 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 fog_blend = not only_depth and (polygon_blend if is_polygon else line_blend)
                 packed = FR.pack_constant(const_rgba[0], const_rgba[1], const_rgba[2],
                                           const_rgba[3], force_alpha)
+                # a flat colour under a fog coordinate constant over the primitive (a face
+                # parallel to the screen, or no fog) is one colour: shaded once, here
+                uniform = (fog_blend and const and affine
+                           and (not fog_on or (pgrad[4, 0] == 0.0 and pgrad[4, 1] == 0.0)))
+                if uniform:
+                    ur, ug, ub, ua = FR.shaded_color(True, const_rgba[0], const_rgba[1],
+                                                     const_rgba[2], const_rgba[3], 0.0, 0.0,
+                                                     0.0, 0.0, pbase[4] if fog_on else 0.0,
+                                                     inv_q0, fog)
+                    packed = FR.pack_constant(ur, ug, ub, ua, force_alpha)
+                    fd_over, k_rb, k_ga = BL.over_constant_terms(
+                        BL.to_unorm8(ur), BL.to_unorm8(ug), BL.to_unorm8(ub), BL.to_unorm8(ua))
             n = xr - xl + 1
             # values at the centre of the span's first pixel
             ex = xl + 0.5 - fx0
@@ -551,23 +564,17 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 # (value functions only; unconditional stores; the index through int32; the
                 # colour loaded before the depth is stored: loaded after, LLVM made the
                 # colour store a masked one, very slow here: 1.05 -> 0.41 ns per pixel)
-                for k in range(blend_k):
-                    cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                c0, c1, c2, c3 = cs[0], cs[1], cs[2], cs[3]
-                d0, d1, d2, d3 = pgrad[0, 0], pgrad[1, 0], pgrad[2, 0], pgrad[3, 0]
-                f0 = cs[4] if fog_on else 0.0
-                fd = pgrad[4, 0] if fog_on else 0.0
-                kr, kg, kb, ka = const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3]
+                if uniform and not over:
+                    # one colour written: the flat fill's span
+                    FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth,
+                                           draw_bufs, fsi)
+                    continue
                 o = np.uintp(xl)
                 b0 = draw_bufs[0]
-                # a flat colour under a fog coordinate constant along the span (a face
-                # parallel to the screen, or no fog) is one colour: computed once, the loop
-                # is then the depth test and the blend alone
-                uniform = const and fd == 0.0 and affine
-                ur, ug, ub, ua = FR.shaded_color(const, kr, kg, kb, ka, c0, c1, c2, c3, f0,
-                                                 inv_q0, fog)
-                # (two loops: LLVM does not take the test on uniform out of one)
                 if uniform:
+                    # one colour blended over: the source terms are constants
+                    # (BL.over_constant); two loops, since LLVM does not take the test on
+                    # zx out of one
                     if zx == 0.0:
                         # and one depth (a face parallel to the screen): converted once,
                         # since its conversion per pixel costs more than the blend
@@ -577,17 +584,24 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                             d = colors32[b0, y, j]
                             live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all,
                                                                keep_depth)
-                            colors32[b0, y, j] = FR.fused_fragment(d, ur, ug, ub, ua, live,
-                                                                   over, force_alpha)
+                            p = np.uint32(BL.over_constant(d, fd_over, k_rb, k_ga) | alpha_ones)
+                            colors32[b0, y, j] = p if live else d
                         continue
                     for i in range(n):
                         j = o + np.uintp(i)
                         z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
                         d = colors32[b0, y, j]
                         live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
-                        colors32[b0, y, j] = FR.fused_fragment(d, ur, ug, ub, ua, live, over,
-                                                               force_alpha)
+                        p = np.uint32(BL.over_constant(d, fd_over, k_rb, k_ga) | alpha_ones)
+                        colors32[b0, y, j] = p if live else d
                     continue
+                for k in range(blend_k):
+                    cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                c0, c1, c2, c3 = cs[0], cs[1], cs[2], cs[3]
+                d0, d1, d2, d3 = pgrad[0, 0], pgrad[1, 0], pgrad[2, 0], pgrad[3, 0]
+                f0 = cs[4] if fog_on else 0.0
+                fd = pgrad[4, 0] if fog_on else 0.0
+                kr, kg, kb, ka = const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3]
                 for i in range(n):
                     j = o + np.uintp(i)
                     fi = np.float64(np.int32(i))
