@@ -25,6 +25,7 @@ import argparse
 import importlib.metadata
 import json
 import os
+import statistics
 import platform
 import shutil
 import signal
@@ -189,6 +190,29 @@ class Runner:
         best["attempt_medians"] = [round(r["ms_median"], 3) for r in good]
         best["attempt_shares"] = [r.get("foreign_share") for r in good]
         return best
+
+
+def combine_rounds(rounds):
+    """One result from the rounds of a job (run.py --rounds): the round with the median
+    median, its median replaced by the median of the rounds' medians (likewise CPU time),
+    the minimum over all of them, the largest foreign share.  The machine's speed drifts
+    over minutes; rounds interleaved with Mesa's spread that drift over both sides."""
+    good = [r for r in rounds if "error" not in r]
+    if not good:
+        return rounds[-1]
+    if len(good) == 1:
+        return good[0]
+    order = sorted(good, key=lambda r: r["ms_median"])
+    out = dict(order[(len(order) - 1) // 2])
+    out["ms_median"] = statistics.median(r["ms_median"] for r in good)
+    out["cpu_ms_median"] = statistics.median(r["cpu_ms_median"] for r in good)
+    out["ms_min_all"] = min(r["ms_min_all"] for r in good)
+    shares = [r.get("foreign_share") for r in good if r.get("foreign_share") is not None]
+    out["foreign_share"] = max(shares) if shares else None
+    out["frames"] = sum(r["frames"] for r in good)
+    out["attempts"] = sum(r.get("attempts", 1) for r in good)
+    out["round_medians"] = [round(r["ms_median"], 3) for r in good]
+    return out
 
 
 def probe_mesa(runner):
@@ -405,7 +429,8 @@ def softgl_revision():
 LEGEND = """\
 Cells: median ms per frame (minimum over all attempts) [share of the {cores} cores that
 other processes used during the timed frames; `!` = still above {maxf:.0f}% after the
-retries].  A frame is the workload's frame() + glFinish(), after the first (cold) frame
+retries].  With --rounds R > 1 (here {rounds}) every job ran R times, interleaved with the
+others, and the median is the median of the R rounds' medians.  A frame is the workload's frame() + glFinish(), after the first (cold) frame
 and {warmup} warm-up frames.  ratio = softgl / Mesa on the median (on the minimum; for one
 thread each also on CPU time, which foreign load inflates much less): below 1 means softgl
 is faster.  bar = the target ratio and whether this run's median ratio meets it."""
@@ -451,6 +476,9 @@ def main(argv=None):
     ap.add_argument("--max-foreign", type=float, default=0.10,
                     help="foreign share of the cores above which a run is repeated")
     ap.add_argument("--retries", type=int, default=2)
+    ap.add_argument("--rounds", type=int, default=3,
+                    help="measure each workload's jobs this many times, interleaved (softgl, "
+                         "Mesa, softgl, ...), and keep the median round")
     ap.add_argument("--quiet-wait", type=float, default=15.0,
                     help="at most this many seconds of waiting for a quiet machine per run")
     ap.add_argument("--timeout", type=float, default=1800.0,
@@ -476,6 +504,8 @@ def main(argv=None):
         threads = [int(t) for t in args.threads.split(",") if t.strip()]
     except ValueError:
         raise SystemExit(f"--threads wants integers, got {args.threads!r}")
+    if args.rounds < 1:
+        raise SystemExit("--rounds: at least 1")
     if any(t < 1 for t in threads):
         raise SystemExit("--threads: thread counts start at 1")
     mesa_configs = [] if args.mesa == "none" else parse_list(args.mesa, list(MESA_CONFIGS),
@@ -507,21 +537,27 @@ def main(argv=None):
             jobs = [("softgl", t) for t in threads] + [("mesa", c) for c in mesa_configs]
             if w in PHONG_WORKLOADS:
                 jobs += [(PHONG, t) for t in threads]
-            for impl, setting in jobs:
-                r = runner.measure(impl, setting, w)
-                results[(w, impl, setting)] = r
-                label = (f"softgl {setting} thread{'s' if setting > 1 else ''}"
-                         if impl == "softgl" else MESA_LABELS.get(setting, ""))
-                if impl == PHONG:
-                    label = f"softgl Phong {setting} thread{'s' if setting > 1 else ''}"
-                if "error" in r:
-                    say(f"  {label:<28} ERROR {r['error'][:400]}")
-                    continue
-                shares.append(r.get("foreign_share") or 0.0)
-                say(f"  {label:<28} {r['ms_median']:9.2f} ms/frame (min {r['ms_min_all']:.2f}, "
-                    f"cpu {r['cpu_ms_median']:.1f}, first {r['first_frame_ms']:.0f} ms, "
-                    f"{r['frames']} frames, others {100 * (r.get('foreign_share') or 0):.0f}%"
-                    f"{', attempts %d' % r['attempts'] if r['attempts'] > 1 else ''})")
+            rounds = {job: [] for job in jobs}
+            for k in range(args.rounds):
+                for impl, setting in jobs:
+                    r = runner.measure(impl, setting, w)
+                    rounds[(impl, setting)].append(r)
+                    label = (f"softgl {setting} thread{'s' if setting > 1 else ''}"
+                             if impl == "softgl" else MESA_LABELS.get(setting, ""))
+                    if impl == PHONG:
+                        label = f"softgl Phong {setting} thread{'s' if setting > 1 else ''}"
+                    if args.rounds > 1:
+                        label += f" [{k + 1}/{args.rounds}]"
+                    if "error" in r:
+                        say(f"  {label:<28} ERROR {r['error'][:400]}")
+                        continue
+                    shares.append(r.get("foreign_share") or 0.0)
+                    say(f"  {label:<28} {r['ms_median']:9.2f} ms/frame (min {r['ms_min_all']:.2f}, "
+                        f"cpu {r['cpu_ms_median']:.1f}, first {r['first_frame_ms']:.0f} ms, "
+                        f"{r['frames']} frames, others {100 * (r.get('foreign_share') or 0):.0f}%"
+                        f"{', attempts %d' % r['attempts'] if r['attempts'] > 1 else ''})")
+            for job, rs in rounds.items():
+                results[(w,) + job] = combine_rounds(rs)
             if args.profile:
                 t = threads[0]
                 r = runner.child("softgl", t, w, extra=["--profile"])
@@ -534,7 +570,8 @@ def main(argv=None):
     phong = phong_table(results, threads, mesa_configs)
     details = detail_table(results, wls, threads, mesa_configs)
     prof = profile_table(profiles) if profiles else ""
-    legend = LEGEND.format(cores=CORES, maxf=100 * args.max_foreign, warmup=args.warmup)
+    legend = LEGEND.format(cores=CORES, maxf=100 * args.max_foreign, warmup=args.warmup,
+                           rounds=args.rounds)
     say()
     say(ratios)
     say()
