@@ -150,11 +150,11 @@ def test_fog_blend_fused_path_equals_general_path(gl, perspective, depth, blend,
     assert np.array_equal(fast, general)
 
 
-def _screen_parallel_triangles(gl, rng, perspective, blend, fog):
+def _screen_parallel_triangles(gl, rng, perspective, blend, fog, depth=True):
     """Flat triangles each at one eye depth (faces parallel to the screen: the span's depth,
     and under fog its fog coordinate, are constant), several sharing a depth (GL_LESS ties)."""
     gl.glClearColor(0.2, 0.3, 0.1, 0.7)
-    _fused_state(gl, perspective, True, blend, True)
+    _fused_state(gl, perspective, depth, blend, True)
     (gl.glEnable if fog else gl.glDisable)(gl.GL_FOG)
     gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
     gl.glFogf(gl.GL_FOG_START, 2.0)
@@ -184,3 +184,24 @@ def test_screen_parallel_faces_equal_general_path(gl, perspective, blend, fog):
                                                blend, fog))
     assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 8        # many colours drawn
     assert np.array_equal(fast, general)
+
+
+@pytest.mark.parametrize("depth,alpha", [(False, True), (True, False), (False, False)])
+def test_screen_parallel_blend_variants_equal_general_path(gl, depth, alpha):
+    """The blended screen-parallel loop's variants for the depth test off and for a
+    framebuffer without alpha bits give the general path's bytes; without alpha bits the
+    stored alpha is 255 (what blending with GL_DST_ALPHA and copies read back as 1)."""
+    import softgl
+    ctx = softgl.offscreen(64, 64, double=False, alpha=alpha)
+    stored = []
+
+    def draw():
+        image = _screen_parallel_triangles(gl, np.random.default_rng(4), False, True, True,
+                                           depth)
+        stored.append(ctx.framebuffer.colors[..., 3].copy())
+        return image
+    fast, general = _fast_and_general(gl, draw)
+    assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 6
+    assert (fast[..., 3] == 255).all() != alpha
+    assert np.array_equal(fast, general)
+    assert np.array_equal(stored[0], stored[1])
