@@ -205,3 +205,37 @@ def test_screen_parallel_blend_variants_equal_general_path(gl, depth, alpha):
     assert (fast[..., 3] == 255).all() != alpha
     assert np.array_equal(fast, general)
     assert np.array_equal(stored[0], stored[1])
+
+
+def _faces_tilted_in_y(gl, rng, blend):
+    """Flat quads whose eye depth changes with y only (orthographic): under linear fog each
+    span has one colour, which changes from row to row."""
+    gl.glClearColor(0.2, 0.3, 0.1, 0.7)
+    _fused_state(gl, False, True, blend, True)
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 1.0)
+    gl.glFogf(gl.GL_FOG_END, 10.0)
+    gl.glFogfv(gl.GL_FOG_COLOR, (0.8, 0.4, 0.6, 1.0))
+    gl.glBegin(gl.GL_QUADS)
+    for k in range(12):
+        gl.glColor4f(*rng.uniform(0, 1, 4))
+        x0, x1 = np.sort(rng.uniform(-1, 1, 2))
+        y0, y1 = np.sort(rng.uniform(-1, 1, 2))
+        z0, z1 = rng.uniform(-9, -1.5, 2)
+        for x, y, z in ((x0, y0, z0), (x1, y0, z0), (x1, y1, z1), (x0, y1, z1)):
+            gl.glVertex3f(x, y, z)
+    gl.glEnd()
+    gl.glDisable(gl.GL_FOG)
+    data = gl.glReadPixels(0, 0, 64, 64, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(data, np.uint8).reshape(64, 64, 4).copy()
+
+
+@pytest.mark.parametrize("blend", [False, True])
+def test_faces_fogged_along_y_equal_general_path(gl, blend):
+    """A span-wise constant fogged colour (the fused loop's per-span variant) gives the
+    general path's bytes."""
+    fast, general = _fast_and_general(
+        gl, lambda: _faces_tilted_in_y(gl, np.random.default_rng(6), blend))
+    assert len(np.unique(fast.reshape(-1, 4), axis=0)) > 40      # fog shades rows apart
+    assert np.array_equal(fast, general)

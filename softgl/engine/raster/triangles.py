@@ -507,10 +507,12 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 fog_blend = not only_depth and (polygon_blend if is_polygon else line_blend)
                 packed = FR.pack_constant(const_rgba[0], const_rgba[1], const_rgba[2],
                                           const_rgba[3], force_alpha)
-                # a flat colour under a fog coordinate constant over the primitive (a face
-                # parallel to the screen, or no fog) is one colour: shaded once, here
-                uniform = (fog_blend and const and affine
-                           and (not fog_on or (pgrad[4, 0] == 0.0 and pgrad[4, 1] == 0.0)))
+                # a flat colour under a fog coordinate constant along each span (no fog, or
+                # fog constant in x) is one colour per span; constant over the primitive
+                # too (no fog, or a face parallel to the screen), it is shaded once, here
+                row_uniform = (fog_blend and const and affine
+                               and (not fog_on or pgrad[4, 0] == 0.0))
+                uniform = row_uniform and (not fog_on or pgrad[4, 1] == 0.0)
                 if uniform:
                     ur, ug, ub, ua = FR.shaded_color(True, const_rgba[0], const_rgba[1],
                                                      const_rgba[2], const_rgba[3], 0.0, 0.0,
@@ -564,14 +566,24 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 # (value functions only; unconditional stores; the index through int32; the
                 # colour loaded before the depth is stored: loaded after, LLVM made the
                 # colour store a masked one, very slow here: 1.05 -> 0.41 ns per pixel)
-                if uniform and not over:
+                if row_uniform and not uniform:
+                    # this span's one colour
+                    ur, ug, ub, ua = FR.shaded_color(True, const_rgba[0], const_rgba[1],
+                                                     const_rgba[2], const_rgba[3], 0.0, 0.0,
+                                                     0.0, 0.0,
+                                                     pbase[4] + pgrad[4, 0] * ex + pgrad[4, 1] * ey,
+                                                     inv_q0, fog)
+                    packed = FR.pack_constant(ur, ug, ub, ua, force_alpha)
+                    fd_over, k_rb, k_ga = BL.over_constant_terms(
+                        BL.to_unorm8(ur), BL.to_unorm8(ug), BL.to_unorm8(ub), BL.to_unorm8(ua))
+                if row_uniform and not over:
                     # one colour written: the flat fill's span
                     FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth,
                                            draw_bufs, fsi)
                     continue
                 o = np.uintp(xl)
                 b0 = draw_bufs[0]
-                if uniform:
+                if row_uniform:
                     # one colour blended over: the source terms are constants
                     # (BL.over_constant); two loops, since LLVM does not take the test on
                     # zx out of one
