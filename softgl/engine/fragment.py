@@ -242,6 +242,27 @@ def fused_fragment(d, r, g, b, a, live, over, force_alpha):
 
 
 @njit(inline="always", **_JIT)
+def one_color_terms(r, g, b, a, fog_coord, w, fog, force_alpha):
+    """A flat colour r.. fogged at one fog coordinate (shaded_color; w its 1/w's inverse)
+    as the fused loops use it for a whole span: (the packed pixel a plain write stores,
+    then B.over_constant_terms for the over-blend)."""
+    ur, ug, ub, ua = shaded_color(True, r, g, b, a, 0.0, 0.0, 0.0, 0.0, fog_coord, w, fog)
+    fd, k_rb, k_ga = B.over_constant_terms(B.to_unorm8(ur), B.to_unorm8(ug), B.to_unorm8(ub),
+                                           B.to_unorm8(ua))
+    return pack_constant(ur, ug, ub, ua, force_alpha), fd, k_rb, k_ga
+
+
+@njit(inline="always", **_JIT)
+def over_constant_fragment(d, z, zb, pass_all, keep, fd, k_rb, k_ga, alpha_ones):
+    """fused_depth, then the over-blend of one colour (B.over_constant with the terms of
+    one_color_terms; alpha_ones 0xFF000000 without alpha bits, else 0) for the pixel d:
+    (the new pixel, the depth to store back).  A value function, as fused_fragment."""
+    live, z_new = fused_depth(z, zb, pass_all, keep)
+    p = np.uint32(B.over_constant(d, fd, k_rb, k_ga) | alpha_ones)
+    return (p if live else d), z_new
+
+
+@njit(inline="always", **_JIT)
 def pack_constant(r, g, b, a, force_alpha):
     """A flat colour as the packed RGBA8 pixel shade_constant_span writes."""
     return B.pack_rgba8(B.to_unorm8(r), B.to_unorm8(g), B.to_unorm8(b),

@@ -514,13 +514,9 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                                and (not fog_on or pgrad[4, 0] == 0.0))
                 uniform = row_uniform and (not fog_on or pgrad[4, 1] == 0.0)
                 if uniform:
-                    ur, ug, ub, ua = FR.shaded_color(True, const_rgba[0], const_rgba[1],
-                                                     const_rgba[2], const_rgba[3], 0.0, 0.0,
-                                                     0.0, 0.0, pbase[4] if fog_on else 0.0,
-                                                     inv_q0, fog)
-                    packed = FR.pack_constant(ur, ug, ub, ua, force_alpha)
-                    fd_over, k_rb, k_ga = BL.over_constant_terms(
-                        BL.to_unorm8(ur), BL.to_unorm8(ug), BL.to_unorm8(ub), BL.to_unorm8(ua))
+                    packed, fd_over, k_rb, k_ga = FR.one_color_terms(
+                        const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3],
+                        pbase[4] if fog_on else 0.0, inv_q0, fog, force_alpha)
             n = xr - xl + 1
             # values at the centre of the span's first pixel
             ex = xl + 0.5 - fx0
@@ -568,14 +564,9 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                 # colour store a masked one, very slow here: 1.05 -> 0.41 ns per pixel)
                 if row_uniform and not uniform:
                     # this span's one colour
-                    ur, ug, ub, ua = FR.shaded_color(True, const_rgba[0], const_rgba[1],
-                                                     const_rgba[2], const_rgba[3], 0.0, 0.0,
-                                                     0.0, 0.0,
-                                                     pbase[4] + pgrad[4, 0] * ex + pgrad[4, 1] * ey,
-                                                     inv_q0, fog)
-                    packed = FR.pack_constant(ur, ug, ub, ua, force_alpha)
-                    fd_over, k_rb, k_ga = BL.over_constant_terms(
-                        BL.to_unorm8(ur), BL.to_unorm8(ug), BL.to_unorm8(ub), BL.to_unorm8(ua))
+                    packed, fd_over, k_rb, k_ga = FR.one_color_terms(
+                        const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3],
+                        pbase[4] + pgrad[4, 0] * ex + pgrad[4, 1] * ey, inv_q0, fog, force_alpha)
                 if row_uniform and not over:
                     # one colour written: the flat fill's span
                     FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth,
@@ -598,26 +589,27 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                             for i in range(n):
                                 j = o + np.uintp(i)
                                 d = colors32[b0, y, j]
-                                live, depth[y, j] = FR.fused_depth(z, depth[y, j], np.uint32(0),
-                                                                   keep_depth)
-                                p = BL.over_constant(d, fd_over, k_rb, k_ga)
-                                colors32[b0, y, j] = p if live else d
+                                p, depth[y, j] = FR.over_constant_fragment(
+                                    d, z, depth[y, j], np.uint32(0), keep_depth, fd_over, k_rb,
+                                    k_ga, np.uint32(0))
+                                colors32[b0, y, j] = p
                             continue
                         for i in range(n):
                             j = o + np.uintp(i)
                             d = colors32[b0, y, j]
-                            live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all,
-                                                               keep_depth)
-                            p = np.uint32(BL.over_constant(d, fd_over, k_rb, k_ga) | alpha_ones)
-                            colors32[b0, y, j] = p if live else d
+                            p, depth[y, j] = FR.over_constant_fragment(
+                                d, z, depth[y, j], pass_all, keep_depth, fd_over, k_rb, k_ga,
+                                alpha_ones)
+                            colors32[b0, y, j] = p
                         continue
                     for i in range(n):
                         j = o + np.uintp(i)
                         z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
                         d = colors32[b0, y, j]
-                        live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
-                        p = np.uint32(BL.over_constant(d, fd_over, k_rb, k_ga) | alpha_ones)
-                        colors32[b0, y, j] = p if live else d
+                        p, depth[y, j] = FR.over_constant_fragment(
+                            d, z, depth[y, j], pass_all, keep_depth, fd_over, k_rb, k_ga,
+                            alpha_ones)
+                        colors32[b0, y, j] = p
                     continue
                 for k in range(blend_k):
                     cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
