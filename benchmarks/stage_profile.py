@@ -33,7 +33,7 @@ STAGES = [
     ("softgl.engine.pipeline", "_draw_points", "point setup"),
     ("softgl.engine.raster.line_setup", "line_quads", "line setup"),
     ("softgl.engine.raster.line_setup", "stipple_pieces", "line setup"),
-    ("softgl.engine.raster.triangles", "bin_rows", "raster: binning"),
+    ("softgl.engine.raster.triangles", "snap_vertices", "raster: snapping vertices"),
     ("softgl.engine.raster.triangles", "raster_triangles", "raster + fragment ops"),
     ("softgl.engine.raster.points", "draw_points", "raster + fragment ops"),
     ("softgl.engine.antialias", "draw_smooth_triangles", "raster + fragment ops (smooth)"),

@@ -279,13 +279,21 @@ def bin_rows(first_row, last_row, band_height, nbands):
     """Assign primitives to the bands their row ranges overlap, in submission order.
     Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]]."""
     P = first_row.shape[0]
-    first = np.ones(P, np.int16)            # (first > last: in no band)
-    last = np.zeros(P, np.int16)
+    offsets = np.zeros(nbands + 1, np.int64)
     for p in range(P):
         if last_row[p] >= first_row[p]:
-            first[p] = first_row[p] // band_height
-            last[p] = last_row[p] // band_height
-    return RT.band_lists(first, last, nbands)
+            for b in range(first_row[p] // band_height, last_row[p] // band_height + 1):
+                offsets[b + 1] += 1
+    for b in range(nbands):
+        offsets[b + 1] += offsets[b]
+    at = offsets[:-1].copy()
+    ids = np.empty(offsets[-1], np.int32)
+    for p in range(P):
+        if last_row[p] >= first_row[p]:
+            for b in range(first_row[p] // band_height, last_row[p] // band_height + 1):
+                ids[at[b]] = p
+                at[b] += 1
+    return offsets, ids
 
 
 @njit(inline="always", **_JIT)

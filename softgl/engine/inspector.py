@@ -47,7 +47,7 @@ FLAG_COVERAGE = 1
 # ------------------------------------------------------------------ compiled side
 @njit(inline="always", **_JIT)
 def watching_rows(fsi, row0, row1):
-    """Whether a pixel is watched in rows row0 <= y < row1 (once per band)."""
+    """Whether a pixel is watched in rows row0 <= y < row1."""
     if fsi.shape[0] <= F.FSI_SIZE:
         return False
     y = fsi[F.FSI_SIZE + H_Y]
@@ -55,8 +55,15 @@ def watching_rows(fsi, row0, row1):
 
 
 @njit(inline="always", **_JIT)
+def watched_row(fsi):
+    """The watched pixel's row (when watching_rows says one is watched)."""
+    return fsi[F.FSI_SIZE + H_Y]
+
+
+@njit(inline="always", **_JIT)
 def set_primitive(fsi, p):
-    """The rasterizer is now drawing its primitive p (called only by the watching band)."""
+    """The rasterizer is now drawing its primitive p (called only by the part that
+    draws the watched pixel)."""
     fsi[F.FSI_SIZE + H_PRIM] = p
 
 

@@ -168,28 +168,15 @@ def _draw_segments(ctx, vout, segs, prov, resets, setup, var, clipc, eye, flat=N
                              np.full(segs2.shape[0], bool(flat_colors)), lprov, width,
                              setup.fsi, setup.fsf, setup.stipple, setup.tex_args)
         return
-    bins = None
-    if RT.band_height(ctx.framebuffer.height) < ctx.framebuffer.height and \
-            setup.fsi.shape[0] <= fragment_state.FSI_SIZE:
-        # several bands (threads): the segments are binned and made quads in the order of
-        # the bands, so that each band's quads lie together in memory.  (Quads made in
-        # submission order put a band's at scattered rows, and the rasterizer waited on
-        # memory for each: 100k thin lines on 2 threads, raster 52 -> 37 ms, setup 10 -> 14.)
-        # Not while the inspector watches a pixel: it names primitives by their index.
-        offsets, entries = RT.bin_for(setup.target, win, segs2, setup.fsi, width / 2 + 1.0)
-        segs2, lprov = segs2[entries], lprov[entries]
-        bins = (offsets, np.arange(entries.shape[0], dtype=np.int32))
     qwin, qvar, qtris, kept = LS.line_quads(win, var, segs2, width, ctx.framebuffer.height,
-                                            flat_colors, lprov, bins is None)
-    # (the inspector: the quads are the segments line_quads kept)
-    setup.raster_call(kind, None if prim_of is None or bins is not None
-                      else np.asarray(prim_of)[kept])
+                                            flat_colors, lprov)
+    setup.raster_call(kind, None if prim_of is None else np.asarray(prim_of)[kept])
     if qtris.shape[0] == 0:
         return
     tflags = np.full(qtris.shape[0], RT.NOT_POLYGON, np.int32)
     RT.draw_triangles(setup.target, qwin, qvar, np.zeros((1, 4), np.float32), qtris, tflags,
                       np.zeros(qtris.shape[0], np.int32), (0.0, 0.0), setup.fsi, setup.fsf,
-                      setup.stipple, setup.tex_args, bins)
+                      setup.stipple, setup.tex_args)
 
 
 # ---------------------------------------------------------------------------- polygons

@@ -177,13 +177,11 @@ _RUNS = 64          # line_quads works on this many runs of segments in parallel
 
 
 @njit(parallel=True, **_JIT)
-def line_quads(win, var, segs, width, fb_height, flat, prov, compact):
+def line_quads(win, var, segs, width, fb_height, flat, prov):
     """One convex quadrilateral per segment: corner window coordinates (4L, 4) (x, y, z,
     1/w in GL's y-up frame), corner varyings (4L, K), quads (Q, 4) of the Q segments
     kept (finite, of length > 0), in order, and which were kept (L); segment s's corners
     are rows 4s .. 4s + 3.
-    Not compact: quad s for every segment s, a segment not kept having all its corners
-    at (0, 0) (no area: it draws nothing).
     Varyings, depth and 1/w vary along the major axis as on the segment; with flat
     shading every corner takes the colour of the segment's provoking vertex.  Parallel
     over runs of segments."""
@@ -238,7 +236,7 @@ def line_quads(win, var, segs, width, fb_height, flat, prov, compact):
     quads = np.empty((L, 4), np.int32)
     n = 0
     for s in range(L):
-        if kept[s] or not compact:
+        if kept[s]:
             for k in range(4):
                 quads[n, k] = 4 * s + k
             n += 1

@@ -14,9 +14,10 @@ The primitives are triangles, or the convex quadrilaterals that line segments be
 varying a is carried as a/w and 1/w, both linear in window space, so the interpolation is
 perspective-correct (§3.5.1, eq. 3.9); depth is linear in window space.
 
-The work is split into horizontal bands of rows; each band is rasterized by one thread with
-the primitives overlapping it in submission order, so the image does not depend on the
-number of threads.
+On several threads the rows are dealt out in bands of BAND_HEIGHT rows, band b to part
+b % parts.  Every part reads all primitives in submission order and draws their rows in its
+own bands, so each pixel is drawn by one thread, in order, and the image does not depend on
+the number of threads.
 """
 import numba
 import numpy as np
@@ -32,7 +33,8 @@ from softgl.engine.framebuffer import DEPTH_BITS
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 HALF = SUBPIXEL // 2
-BAND_HEIGHT = 16                        # the smallest band; see band_height()
+BAND_HEIGHT = 32                        # rows per band on several threads
+_PARALLEL_PRIMITIVES = 1024            # fewer primitives: one thread
 SMALL_COLUMNS = 8                       # narrower bounding boxes: edge functions per pixel
 DEPTH_UNIT = 1.0 / (1 << DEPTH_BITS)    # r of glPolygonOffset: the depth buffer's resolution
 
@@ -49,171 +51,49 @@ def snap(v):
     return np.int64(np.floor(v * SUBPIXEL + 0.5))
 
 
+# Window coordinates as snapped integers, once per vertex (a vertex of a mesh is shared by
+# about six triangles, and int32 pairs are a quarter of the float64 rows the binning and
+# set-up would gather).  Clipping keeps a vertex within its viewport, which is at most
+# 16384 pixels wide, so a vertex further than COORD_LIMIT from the origin belongs only to
+# primitives that miss the window; it and a NaN or infinite one become INVALID.
+COORD_LIMIT = 1 << 22
+INVALID = -(1 << 31)
+_PARALLEL_SNAP = 1 << 15        # fewer vertices: one thread (a parallel region costs more)
+
+
+def snap_vertices(win):
+    """(n, 2) int32: each vertex's window x and y in 1/SUBPIXEL pixel, or INVALID."""
+    if win.shape[0] >= _PARALLEL_SNAP:
+        return _snap_vertices_parallel(win)
+    return _snap_vertices(win)
+
+
 @njit(inline="always", **_JIT)
-def _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin):
-    """The bands (first, last) that primitive t's bounding box, grown by margin pixels,
-    overlaps; first > last when it misses the window (or the scissor box) or has a NaN or
-    infinite coordinate.  band_of: the band of each row (_band_table)."""
-    y0 = np.inf
-    y1 = -np.inf
-    x0 = np.inf
-    x1 = -np.inf
-    finite = True
-    for e in range(prims.shape[1]):
-        v = prims[t, e]
-        x = win[v, 0]
-        y = win[v, 1]
-        finite = finite & (abs(x) < np.inf) & (abs(y) < np.inf)      # (False for NaN)
-        y0 = min(y0, y)
-        y1 = max(y1, y)
-        x0 = min(x0, x)
-        x1 = max(x1, x)
-    if not finite:
-        return 1, 0
-    y0 -= margin
-    y1 += margin
-    x0 -= margin
-    x1 += margin
-    r0 = max(np.int64(np.floor(y0 - 0.5)), ylo)
-    r1 = min(np.int64(np.ceil(y1 - 0.5)), yhi - 1)
-    if r1 < r0 or x1 < xlo or x0 > xhi:
-        return 1, 0
-    return np.int64(band_of[r0]), np.int64(band_of[r1])
-
-
-def bin_rows(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, nchunks, margin=0.0):
-    """Assign primitives to the bands of rows their bounding boxes (grown by margin
-    pixels: line segments binned before they become quads) overlap, in order.
-
-    Returns (offsets, ids): band b holds ids[offsets[b]:offsets[b + 1]].  Large draws are
-    taken in nchunks runs in parallel (one per thread: the pass is mostly waiting on the
-    vertex reads); run c's entries of a band follow run c - 1's, so the order holds.
-    Small ones in one run without a parallel region, which costs more than they do."""
-    if nbands == 1:
-        return _one_band(win, prims, xlo, ylo, xhi, yhi, float(margin))
-    runs = max(1, min(nchunks, prims.shape[0] // 4096))
-    if runs == 1:
-        return _bin_one_run(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, float(margin))
-    return _bin_runs(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, float(margin), runs)
+def _snap_vertex(win, i, xy):
+    x = win[i, 0]
+    y = win[i, 1]
+    if abs(x) < COORD_LIMIT and abs(y) < COORD_LIMIT:      # (False for NaN)
+        xy[i, 0] = snap(x)
+        xy[i, 1] = snap(y)
+    else:
+        xy[i, 0] = INVALID
+        xy[i, 1] = INVALID
 
 
 @njit(**_JIT)
-def _band_table(band_height, nbands, yhi):
-    """The band of each row 0 .. yhi - 1 (a table: a division per primitive cost more
-    than the rest of _band_range)."""
-    band_of = np.empty(max(yhi, 1), np.int16)
-    for r in range(band_of.shape[0]):
-        band_of[r] = min(r // band_height, nbands - 1)
-    return band_of
-
-
-@njit(**_JIT)
-def _one_band(win, prims, xlo, ylo, xhi, yhi, margin):
-    """bin_rows for one band (one thread): the survivors, in one pass."""
-    P = prims.shape[0]
-    band_of = np.zeros(max(yhi, 1), np.int16)
-    ids = np.empty(P, np.int32)
-    m = 0
-    for t in range(P):
-        first, last = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
-        if first <= last:
-            ids[m] = t
-            m += 1
-    offsets = np.zeros(2, np.int64)
-    offsets[1] = m
-    return offsets, ids[:m]
+def _snap_vertices(win):
+    xy = np.empty((win.shape[0], 2), np.int32)
+    for i in range(win.shape[0]):
+        _snap_vertex(win, i, xy)
+    return xy
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def _bin_runs(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, margin, C):
-    """bin_rows for several bands in C runs in parallel."""
-    P = prims.shape[0]
-    band_of = _band_table(band_height, nbands, yhi)
-    step = -(-P // C)
-    # (16-bit band numbers: the two passes read and write less)
-    first = np.empty(P, np.int16)
-    last = np.empty(P, np.int16)
-    counts = np.zeros((C, nbands), np.int64)
-    for c in prange(C):
-        counts[c] = _band_counts(win, prims, band_of, xlo, ylo, xhi, yhi, margin, c * step,
-                                 min(P, c * step + step), first, last, nbands)
-    offsets, fill = _run_starts(counts)
-    ids = np.empty(offsets[-1], np.int32)
-    for c in prange(C):
-        _band_fill(first, last, c * step, min(P, c * step + step), fill[c], ids)
-    return offsets, ids
-
-
-@njit(**_JIT)
-def _bin_one_run(win, prims, band_height, nbands, xlo, ylo, xhi, yhi, margin):
-    """bin_rows for several bands in one run, without a parallel region."""
-    P = prims.shape[0]
-    band_of = _band_table(band_height, nbands, yhi)
-    first = np.empty(P, np.int16)
-    last = np.empty(P, np.int16)
-    for t in range(P):
-        first[t], last[t] = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
-    return band_lists(first, last, nbands)
-
-
-@njit(**_JIT)
-def band_lists(first, last, nbands):
-    """(offsets, ids) from each primitive's first and last band (first > last: in none),
-    in one run; band b holds ids[offsets[b]:offsets[b + 1]], in submission order."""
-    counts = np.empty((1, nbands), np.int64)
-    counts[0] = _count_bands(first, last, 0, first.shape[0], nbands)
-    offsets, fill = _run_starts(counts)
-    ids = np.empty(offsets[-1], np.int32)
-    _band_fill(first, last, 0, first.shape[0], fill[0], ids)
-    return offsets, ids
-
-
-@njit(**_JIT)
-def _run_starts(counts):
-    """From the counts per (run, band): the bands' offsets, and where each run's entries
-    of each band start (bands in order, runs in order inside)."""
-    C, nbands = counts.shape
-    fill = np.empty((C, nbands), np.int64)
-    offsets = np.zeros(nbands + 1, np.int64)
-    m = 0
-    for bnd in range(nbands):
-        offsets[bnd] = m
-        for c in range(C):
-            fill[c, bnd] = m
-            m += counts[c, bnd]
-    offsets[nbands] = m
-    return offsets, fill
-
-
-@njit(inline="always", **_JIT)
-def _band_counts(win, prims, band_of, xlo, ylo, xhi, yhi, margin, t0, t1, first, last, nbands):
-    """bin_rows' first pass over primitives t0 .. t1 - 1: their bands into first / last,
-    and the count per band (in the run's own array: rows of one shared array share cache
-    lines, and threads writing them in turn cost more than the pass)."""
-    for t in range(t0, t1):
-        first[t], last[t] = _band_range(win, prims, t, band_of, xlo, ylo, xhi, yhi, margin)
-    return _count_bands(first, last, t0, t1, nbands)
-
-
-@njit(inline="always", **_JIT)
-def _count_bands(first, last, t0, t1, nbands):
-    """How many of primitives t0 .. t1 - 1 each band holds."""
-    cnt = np.zeros(nbands, np.int64)
-    for t in range(t0, t1):
-        for bnd in range(first[t], last[t] + 1):
-            cnt[bnd] += 1
-    return cnt
-
-
-@njit(inline="always", **_JIT)
-def _band_fill(first, last, t0, t1, start, ids):
-    """bin_rows' second pass over primitives t0 .. t1 - 1: each into its bands' lists,
-    from the run's start positions (copied: the run's own, as above)."""
-    at = start.copy()
-    for t in range(t0, t1):
-        for bnd in range(first[t], last[t] + 1):
-            ids[at[bnd]] = t
-            at[bnd] += 1
+def _snap_vertices_parallel(win):
+    xy = np.empty((win.shape[0], 2), np.int32)
+    for i in prange(win.shape[0]):
+        _snap_vertex(win, i, xy)
+    return xy
 
 
 @njit(inline="always", **_JIT)
@@ -277,18 +157,34 @@ def _floor_div(n, d):
 
 
 @njit(**_JIT)
-def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, tprov,
+def raster_part(part, parts, band_height, win, xy, var, back, prims, tflags, tprov,
                 offset_factor, offset_units, colors, colors32, depth, stencil, draw_bufs,
                 fsi, fsf, stipple, tex_images, tex_desc, tex_params):
-    """Rasterize every primitive of one band of rows, in order."""
+    """Rasterize, in order, every primitive's rows that lie in this part's bands: the
+    bands are band_height rows high, and band b belongs to part b % parts.  Each part
+    reads every primitive (a few instructions for one that is not its own), which costs
+    less than sorting them into bands beforehand, and every pixel is drawn by one part
+    in submission order."""
     K = var.shape[1]
     W = colors32.shape[2]
     NV = prims.shape[1]
     sx0, sy0, sx1, sy1 = fsi[F.SCISSOR_X0], fsi[F.SCISSOR_Y0], fsi[F.SCISSOR_X1], fsi[F.SCISSOR_Y1]
-    row0 = max(band * band_height, sy0)
-    row1 = min(band * band_height + band_height, sy1)       # exclusive
+    H = colors32.shape[1]
+    ylo = max(sy0, 0)
+    yhi = min(sy1, H) - 1
     xlo = max(sx0, 0)
     xhi = min(sx1, W) - 1
+    P = prims.shape[0]
+    if yhi < ylo or xhi < xlo:
+        return
+    # the band of each row, and the first band from band b on that is this part's
+    nbands = (H + band_height - 1) // band_height
+    band_of = np.empty(H, np.int32)
+    for r in range(H):
+        band_of[r] = r // band_height
+    own_from = np.empty(nbands, np.int32)
+    for b in range(nbands):
+        own_from[b] = b + (part - b % parts) % parts
     zspan = np.empty(W, np.uint32)
     rgba = np.empty((4, W), np.float32)
     vspan = np.empty((K, W), np.float32)
@@ -333,15 +229,40 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
     esr = np.empty(4, np.int64)
     ecol = np.empty(4, np.int64)            # small primitives: an edge function's step per column
     need_planes = fsi[F.TEXTURE_UNITS_ON] != 0 or fsi[F.BUMP_MAP] != 0
-    watching = INS.watching_rows(fsi, row0, row1)       # the inspector's pixel is here
-    for j in range(offsets[band], offsets[band + 1]):
-        t = ids[j]
-        if watching:
-            INS.set_primitive(fsi, t)
+    # the inspector's pixel is in one of this part's bands
+    watching = INS.watching_rows(fsi, 0, H) and \
+        band_of[INS.watched_row(fsi)] % parts == part
+    for t in range(P):
+        # the rows first: most primitives are rejected here, by a part not theirs
         for e in range(NV):
             vi[e] = prims[t, e]
-            X[e] = snap(win[vi[e], 0])
-            Y[e] = snap(win[vi[e], 1])
+            Y[e] = xy[vi[e], 1]
+        ymin = Y[0]
+        ymax = Y[0]
+        for e in range(1, NV):
+            ymin = min(ymin, Y[e])
+            ymax = max(ymax, Y[e])
+        if ymin == INVALID:             # (an INVALID vertex has the smallest y)
+            continue
+        ra = max(ylo, -((HALF - ymin) >> SUBPIXEL_BITS))    # ceil((ymin - HALF) / SUBPIXEL)
+        rb = min(yhi, (ymax - HALF) >> SUBPIXEL_BITS)
+        if rb < ra:
+            continue                    # no row of pixel centres
+        b1 = band_of[rb]
+        bf = own_from[band_of[ra]]
+        if bf > b1:
+            continue                    # none in this part's bands
+        for e in range(NV):
+            X[e] = xy[vi[e], 0]
+        xmin = X[0]
+        xmax = X[0]
+        for e in range(1, NV):
+            xmin = min(xmin, X[e])
+            xmax = max(xmax, X[e])
+        ca = max(xlo, -((HALF - xmin) >> SUBPIXEL_BITS))     # columns of the pixel centres
+        cb = min(xhi, (xmax - HALF) >> SUBPIXEL_BITS)
+        if cb < ca:
+            continue
         area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0])
         if area2 == 0:
             if NV == 3:
@@ -356,360 +277,339 @@ def raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, 
                     vi[a], vi[b] = vi[b], vi[a]
                     X[a], X[b] = X[b], X[a]
                     Y[a], Y[b] = Y[b], Y[a]
-        ymin = Y[0]
-        ymax = Y[0]
-        for e in range(1, NV):
-            ymin = min(ymin, Y[e])
-            ymax = max(ymax, Y[e])
-        ra = max(row0, -((HALF - ymin) // SUBPIXEL))        # ceil((ymin - HALF) / SUBPIXEL)
-        rb = min(row1 - 1, (ymax - HALF) // SUBPIXEL)
-        if rb < ra:
-            continue
-        # no pixel centre in the bounding box: nothing to set up (most tiny triangles)
-        xmin = X[0]
-        xmax = X[0]
-        for e in range(1, NV):
-            xmin = min(xmin, X[e])
-            xmax = max(xmax, X[e])
-        ca = max(xlo, -((HALF - xmin) // SUBPIXEL))         # columns of the pixel centres
-        cb = min(xhi, (xmax - HALF) // SUBPIXEL)
-        if cb < ca:
-            continue
-        # edge functions E = A X + B Y + C, positive inside.  A centre on the edge (E = 0)
-        # counts for a left or bottom edge (bias 0), not for a right or top one (bias 1).
-        # For row y the condition E(256 x + 128, Yc) >= bias is x >= / <= floor(N / d)
-        # with N changing by 256 B from row to row.  A primitive only a few columns wide
-        # (most of a fine mesh) instead tests E - bias >= 0 at each centre of its bounding
-        # box: the same condition, without the divisions of the set-up.
-        Yc0 = ra * SUBPIXEL + HALF
-        small = cb - ca < SMALL_COLUMNS
-        Xc0 = ca * SUBPIXEL + HALF
-        for e in range(NV):
-            a = e
-            b = e + 1 if e + 1 < NV else 0
-            A = Y[a] - Y[b]
-            B = X[b] - X[a]
-            C = X[a] * Y[b] - X[b] * Y[a]
-            k = 0 if (A > 0 or (A == 0 and B > 0)) else 1
-            if small:
-                eq[e] = A * Xc0 + B * Yc0 + C - k    # at the centre of (ca, ra)
-                esq[e] = B * SUBPIXEL
-                ecol[e] = A * SUBPIXEL
-                continue
-            if A == 0:
-                ekind[e] = 0
-                eq[e] = B * Yc0 + C - k          # inside while >= 0
-                esq[e] = B * SUBPIXEL
-                er[e] = 0                        # (no remainder: it never carries)
-                esr[e] = 0
-                ed[e] = 1
-                continue
-            # N = D + HALF A - k, D = B Yc + C: left bound x >= -floor(-N' ...), see below
-            N = B * Yc0 + C + HALF * A - k
-            d = SUBPIXEL * A if A > 0 else -SUBPIXEL * A
-            if A > 0:
-                ekind[e] = 1                     # x >= ceil(-N / d) = -floor(N / d)
-            else:
-                ekind[e] = -1                    # x <= floor(N / d)
-            q, r = _floor_div(N, d)
-            eq[e] = q
-            er[e] = r
-            ed[e] = d
-            sq, sr = _floor_div(B * SUBPIXEL, d)
-            esq[e] = sq
-            esr[e] = sr
-        if NV == 3:
-            # a fourth edge that every centre is inside: the row loops then run over four
-            # edges, a count LLVM knows (unrolled), for triangles and quadrilaterals alike
-            ekind[3] = 0
-            eq[3] = 0
-            er[3] = 0
-            esr[3] = 0
-            ed[3] = 1
-            esq[3] = 0
-            ecol[3] = 0
+        if watching:
+            INS.set_primitive(fsi, t)
         ready = False
-        for y in range(ra, rb + 1):
-            empty = False
-            if small:
-                # the first and last column whose centre is inside (a convex primitive's
-                # centres in a row are contiguous)
-                xl = cb + 1
-                xr = ca - 1
-                for x in range(ca, cb + 1):
-                    inside = True
+        # this part's bands of the primitive's rows, each from its first row (mostly one)
+        band = bf
+        while band <= b1:               # (a while: a range with a step costs a division)
+            row_a = max(ra, band * band_height)
+            row_b = min(rb, band * band_height + band_height - 1)
+            band += parts
+            # edge functions E = A X + B Y + C, positive inside.  A centre on the edge (E = 0)
+            # counts for a left or bottom edge (bias 0), not for a right or top one (bias 1).
+            # For row y the condition E(256 x + 128, Yc) >= bias is x >= / <= floor(N / d)
+            # with N changing by 256 B from row to row.  A primitive only a few columns wide
+            # (most of a fine mesh) instead tests E - bias >= 0 at each centre of its bounding
+            # box: the same condition, without the divisions of the set-up.
+            Yc0 = row_a * SUBPIXEL + HALF
+            small = cb - ca < SMALL_COLUMNS
+            Xc0 = ca * SUBPIXEL + HALF
+            for e in range(NV):
+                a = e
+                b = e + 1 if e + 1 < NV else 0
+                A = Y[a] - Y[b]
+                B = X[b] - X[a]
+                C = X[a] * Y[b] - X[b] * Y[a]
+                k = 0 if (A > 0 or (A == 0 and B > 0)) else 1
+                if small:
+                    eq[e] = A * Xc0 + B * Yc0 + C - k    # at the centre of (ca, ra)
+                    esq[e] = B * SUBPIXEL
+                    ecol[e] = A * SUBPIXEL
+                    continue
+                if A == 0:
+                    ekind[e] = 0
+                    eq[e] = B * Yc0 + C - k          # inside while >= 0
+                    esq[e] = B * SUBPIXEL
+                    er[e] = 0                        # (no remainder: it never carries)
+                    esr[e] = 0
+                    ed[e] = 1
+                    continue
+                # N = D + HALF A - k, D = B Yc + C: left bound x >= -floor(-N' ...), see below
+                N = B * Yc0 + C + HALF * A - k
+                d = SUBPIXEL * A if A > 0 else -SUBPIXEL * A
+                if A > 0:
+                    ekind[e] = 1                     # x >= ceil(-N / d) = -floor(N / d)
+                else:
+                    ekind[e] = -1                    # x <= floor(N / d)
+                q, r = _floor_div(N, d)
+                eq[e] = q
+                er[e] = r
+                ed[e] = d
+                sq, sr = _floor_div(B * SUBPIXEL, d)
+                esq[e] = sq
+                esr[e] = sr
+            if NV == 3:
+                # a fourth edge that every centre is inside: the row loops then run over four
+                # edges, a count LLVM knows (unrolled), for triangles and quadrilaterals alike
+                ekind[3] = 0
+                eq[3] = 0
+                er[3] = 0
+                esr[3] = 0
+                ed[3] = 1
+                esq[3] = 0
+                ecol[3] = 0
+            for y in range(row_a, row_b + 1):
+                empty = False
+                if small:
+                    # the first and last column whose centre is inside (a convex primitive's
+                    # centres in a row are contiguous)
+                    xl = cb + 1
+                    xr = ca - 1
+                    for x in range(ca, cb + 1):
+                        inside = True
+                        for e in range(4):
+                            inside = inside & (eq[e] + ecol[e] * (x - ca) >= 0)
+                        xl = min(xl, x) if inside else xl
+                        xr = x if inside else xr
                     for e in range(4):
-                        inside = inside & (eq[e] + ecol[e] * (x - ca) >= 0)
-                    xl = min(xl, x) if inside else xl
-                    xr = x if inside else xr
-                for e in range(4):
-                    eq[e] += esq[e]
-            else:
-                xl = xlo
-                xr = xhi
-                # (selects rather than branches: which way they go changes from edge to edge
-                # and row to row, and mispredicted branches cost more than the arithmetic)
-                for e in range(4):
-                    kind = ekind[e]
-                    v = eq[e]
-                    xl = max(xl, -v) if kind == 1 else xl
-                    xr = min(xr, v) if kind == -1 else xr
-                    empty = empty | ((kind == 0) & (v < 0))
-                # step every edge to the next row: quotient and remainder, the carry
-                # branch-free
-                for e in range(4):
-                    r = er[e] + esr[e]
-                    carry = r >= ed[e]
-                    eq[e] += esq[e] + (1 if carry else 0)
-                    er[e] = r - (ed[e] if carry else 0)
-            if empty or xr < xl:
-                continue
-            if not ready:
-                # the attribute planes, set up at the first span (many triangles have none)
-                ready = True
-                # attribute planes, relative to vertex 0
-                i0, i1, i2 = vi[0], vi[1], vi[2]
-                fx0 = X[0] / SUBPIXEL
-                fy0 = Y[0] / SUBPIXEL
-                dx1 = (X[1] - X[0]) / SUBPIXEL
-                dy1 = (Y[1] - Y[0]) / SUBPIXEL
-                dx2 = (X[2] - X[0]) / SUBPIXEL
-                dy2 = (Y[2] - Y[0]) / SUBPIXEL
-                det = dx1 * dy2 - dx2 * dy1
-                if det == 0.0:                           # a quad whose first three are collinear
-                    i2 = vi[3]
-                    dx2 = (X[3] - X[0]) / SUBPIXEL
-                    dy2 = (Y[3] - Y[0]) / SUBPIXEL
+                        eq[e] += esq[e]
+                else:
+                    xl = xlo
+                    xr = xhi
+                    # (selects rather than branches: which way they go changes from edge to edge
+                    # and row to row, and mispredicted branches cost more than the arithmetic)
+                    for e in range(4):
+                        kind = ekind[e]
+                        v = eq[e]
+                        xl = max(xl, -v) if kind == 1 else xl
+                        xr = min(xr, v) if kind == -1 else xr
+                        empty = empty | ((kind == 0) & (v < 0))
+                    # step every edge to the next row: quotient and remainder, the carry
+                    # branch-free
+                    for e in range(4):
+                        r = er[e] + esr[e]
+                        carry = r >= ed[e]
+                        eq[e] += esq[e] + (1 if carry else 0)
+                        er[e] = r - (ed[e] if carry else 0)
+                if empty or xr < xl:
+                    continue
+                if not ready:
+                    # the attribute planes, set up at the first span (many triangles have none)
+                    ready = True
+                    # attribute planes, relative to vertex 0
+                    i0, i1, i2 = vi[0], vi[1], vi[2]
+                    fx0 = X[0] / SUBPIXEL
+                    fy0 = Y[0] / SUBPIXEL
+                    dx1 = (X[1] - X[0]) / SUBPIXEL
+                    dy1 = (Y[1] - Y[0]) / SUBPIXEL
+                    dx2 = (X[2] - X[0]) / SUBPIXEL
+                    dy2 = (Y[2] - Y[0]) / SUBPIXEL
                     det = dx1 * dy2 - dx2 * dy1
-                inv_det = 1.0 / det
-                z0 = win[i0, 2]
-                zx, zy = plane_gradient(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2,
-                                        inv_det)
-                if offset_factor != 0.0 or offset_units != 0.0:
-                    z0 += offset_factor * max(abs(zx), abs(zy)) + offset_units * DEPTH_UNIT
-                q0, q1, q2 = win[i0, 3], win[i1, 3], win[i2, 3]
-                qx, qy = plane_gradient(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
-                affine = q0 == q1 and q0 == q2                 # 1/w constant (orthographic)
-                inv_q0 = 1.0 / q0 if q0 != 0.0 else 0.0
-                flags = tflags[t]
-                use_back = (flags & BACK_FACING) != 0
-                is_polygon = (flags & NOT_POLYGON) == 0
-                # constant colour: flat shading, or all three vertices alike
-                const = primitive_color(var, back, i0, i1, i2, tprov[t], (flags & FLAT) != 0,
-                                        use_back, const_rgba)
-                # (a constant colour needs no planes)
-                attribute_planes(var, back, i0, i1, i2, q0, q1, q2, dx1, dy1, dx2, dy2, inv_det,
-                                 use_back, 4 if const else 0, pbase, pgrad)
-                # a fused span will do
-                only_depth = K == 4 and (polygon_fused if is_polygon else line_fused)
-                fast = const and only_depth
-                smooth_fast = only_depth and not const
-                fog_blend = not only_depth and (polygon_blend if is_polygon else line_blend)
-                packed = FR.pack_constant(const_rgba[0], const_rgba[1], const_rgba[2],
-                                          const_rgba[3], force_alpha)
-                # a flat colour under a fog coordinate constant along each span (no fog, or
-                # fog constant in x) is one colour per span; constant over the primitive
-                # too (no fog, or a face parallel to the screen), it is shaded once, here
-                row_uniform = (fog_blend and const and affine
-                               and (not fog_on or pgrad[4, 0] == 0.0))
-                uniform = row_uniform and (not fog_on or pgrad[4, 1] == 0.0)
-                if uniform:
-                    packed, fd_over, k_rb, k_ga = FR.one_color_terms(
-                        const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3],
-                        pbase[4] if fog_on else 0.0, inv_q0, fog, force_alpha)
-            n = xr - xl + 1
-            # values at the centre of the span's first pixel
-            ex = xl + 0.5 - fx0
-            ey = y + 0.5 - fy0
-            zs = z0 + zx * ex + zy * ey
-            if fast:
-                FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth, draw_bufs, fsi)
-                continue
-            qs = q0 + qx * ex + qy * ey
-            if smooth_fast:
-                # shade_span for a smooth span under constant_path, its loop written out here:
-                # a span is often a pixel or two, and an inlined call that takes arrays costs
-                # reference-count updates per array, which would cost more than the pixels
-                for k in range(4):
-                    cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                o = np.uintp(xl)
-                if n == 1 and not depth_test and write_color:
-                    # one pixel (each row of a steep thin line): the vectorised loop's
-                    # checks and set-up cost more than the pixel
-                    w = inv_q0 if affine else 1.0 / qs
-                    p = FR.smooth_pixel(cs[0], cs[1], cs[2], cs[3], w, force_alpha)
-                    for k in range(nbuf):
-                        colors32[draw_bufs[k], y, o] = p
+                    if det == 0.0:                           # a quad whose first three are collinear
+                        i2 = vi[3]
+                        dx2 = (X[3] - X[0]) / SUBPIXEL
+                        dy2 = (Y[3] - Y[0]) / SUBPIXEL
+                        det = dx1 * dy2 - dx2 * dy1
+                    inv_det = 1.0 / det
+                    z0 = win[i0, 2]
+                    zx, zy = plane_gradient(z0, win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2,
+                                            inv_det)
+                    if offset_factor != 0.0 or offset_units != 0.0:
+                        z0 += offset_factor * max(abs(zx), abs(zy)) + offset_units * DEPTH_UNIT
+                    q0, q1, q2 = win[i0, 3], win[i1, 3], win[i2, 3]
+                    qx, qy = plane_gradient(q0, q1, q2, dx1, dy1, dx2, dy2, inv_det)
+                    affine = q0 == q1 and q0 == q2                 # 1/w constant (orthographic)
+                    inv_q0 = 1.0 / q0 if q0 != 0.0 else 0.0
+                    flags = tflags[t]
+                    use_back = (flags & BACK_FACING) != 0
+                    is_polygon = (flags & NOT_POLYGON) == 0
+                    # constant colour: flat shading, or all three vertices alike
+                    const = primitive_color(var, back, i0, i1, i2, tprov[t], (flags & FLAT) != 0,
+                                            use_back, const_rgba)
+                    # (a constant colour needs no planes)
+                    attribute_planes(var, back, i0, i1, i2, q0, q1, q2, dx1, dy1, dx2, dy2, inv_det,
+                                     use_back, 4 if const else 0, pbase, pgrad)
+                    # a fused span will do
+                    only_depth = K == 4 and (polygon_fused if is_polygon else line_fused)
+                    fast = const and only_depth
+                    smooth_fast = only_depth and not const
+                    fog_blend = not only_depth and (polygon_blend if is_polygon else line_blend)
+                    packed = FR.pack_constant(const_rgba[0], const_rgba[1], const_rgba[2],
+                                              const_rgba[3], force_alpha)
+                    # a flat colour under a fog coordinate constant along each span (no fog, or
+                    # fog constant in x) is one colour per span; constant over the primitive
+                    # too (no fog, or a face parallel to the screen), it is shaded once, here
+                    row_uniform = (fog_blend and const and affine
+                                   and (not fog_on or pgrad[4, 0] == 0.0))
+                    uniform = row_uniform and (not fog_on or pgrad[4, 1] == 0.0)
+                    if uniform:
+                        packed, fd_over, k_rb, k_ga = FR.one_color_terms(
+                            const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3],
+                            pbase[4] if fog_on else 0.0, inv_q0, fog, force_alpha)
+                n = xr - xl + 1
+                # values at the centre of the span's first pixel
+                ex = xl + 0.5 - fx0
+                ey = y + 0.5 - fy0
+                zs = z0 + zx * ex + zy * ey
+                if fast:
+                    FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth, draw_bufs, fsi)
                     continue
-                for i in range(n):
-                    j = o + np.uintp(i)
-                    if depth_test:
-                        z = FR.span_depth(zs, zx, i)
-                        if not T.compare(depth_func, z, depth[y, j]):
-                            continue
-                        if depth_write:
-                            depth[y, j] = z
-                    if write_color:
-                        w = inv_q0 if affine else 1.0 / (qs + qx * i)
-                        p = FR.smooth_pixel(cs[0] + pgrad[0, 0] * i, cs[1] + pgrad[1, 0] * i,
-                                            cs[2] + pgrad[2, 0] * i, cs[3] + pgrad[3, 0] * i,
-                                            w, force_alpha)
+                qs = q0 + qx * ex + qy * ey
+                if smooth_fast:
+                    # shade_span for a smooth span under constant_path, its loop written out here:
+                    # a span is often a pixel or two, and an inlined call that takes arrays costs
+                    # reference-count updates per array, which would cost more than the pixels
+                    for k in range(4):
+                        cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                    o = np.uintp(xl)
+                    if n == 1 and not depth_test and write_color:
+                        # one pixel (each row of a steep thin line): the vectorised loop's
+                        # checks and set-up cost more than the pixel
+                        w = inv_q0 if affine else 1.0 / qs
+                        p = FR.smooth_pixel(cs[0], cs[1], cs[2], cs[3], w, force_alpha)
                         for k in range(nbuf):
-                            colors32[draw_bufs[k], y, j] = p
-                continue
-            if fog_blend:
-                # shade_span under fog_blend_path, fused in one loop that LLVM vectorises
-                # (value functions only; unconditional stores; the index through int32; the
-                # colour loaded before the depth is stored: loaded after, LLVM made the
-                # colour store a masked one, very slow here: 1.05 -> 0.41 ns per pixel)
-                if row_uniform and not uniform:
-                    # this span's one colour
-                    packed, fd_over, k_rb, k_ga = FR.one_color_terms(
-                        const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3],
-                        pbase[4] + pgrad[4, 0] * ex + pgrad[4, 1] * ey, inv_q0, fog, force_alpha)
-                if row_uniform and not over:
-                    # one colour written: the flat fill's span
-                    FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth,
-                                           draw_bufs, fsi)
+                            colors32[draw_bufs[k], y, o] = p
+                        continue
+                    for i in range(n):
+                        j = o + np.uintp(i)
+                        if depth_test:
+                            z = FR.span_depth(zs, zx, i)
+                            if not T.compare(depth_func, z, depth[y, j]):
+                                continue
+                            if depth_write:
+                                depth[y, j] = z
+                        if write_color:
+                            w = inv_q0 if affine else 1.0 / (qs + qx * i)
+                            p = FR.smooth_pixel(cs[0] + pgrad[0, 0] * i, cs[1] + pgrad[1, 0] * i,
+                                                cs[2] + pgrad[2, 0] * i, cs[3] + pgrad[3, 0] * i,
+                                                w, force_alpha)
+                            for k in range(nbuf):
+                                colors32[draw_bufs[k], y, j] = p
                     continue
-                o = np.uintp(xl)
-                b0 = draw_bufs[0]
-                if row_uniform:
-                    # one colour blended over: the source terms are constants
-                    # (BL.over_constant); two loops, since LLVM does not take the test on
-                    # zx out of one
-                    if zx == 0.0:
-                        # and one depth (a face parallel to the screen): converted once,
-                        # since its conversion per pixel costs more than the blend
-                        z = FR.span_depth(zs, 0.0, 0.0)
-                        if pass_all == 0 and alpha_ones == 0:
-                            # the depth test on, alpha stored (the usual case) as a loop of
-                            # its own: with those two as constants it is 2 of 23 vector
-                            # instructions shorter per 8 pixels (0.30 -> 0.27 ns per pixel)
+                if fog_blend:
+                    # shade_span under fog_blend_path, fused in one loop that LLVM vectorises
+                    # (value functions only; unconditional stores; the index through int32; the
+                    # colour loaded before the depth is stored: loaded after, LLVM made the
+                    # colour store a masked one, very slow here: 1.05 -> 0.41 ns per pixel)
+                    if row_uniform and not uniform:
+                        # this span's one colour
+                        packed, fd_over, k_rb, k_ga = FR.one_color_terms(
+                            const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3],
+                            pbase[4] + pgrad[4, 0] * ex + pgrad[4, 1] * ey, inv_q0, fog, force_alpha)
+                    if row_uniform and not over:
+                        # one colour written: the flat fill's span
+                        FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth,
+                                               draw_bufs, fsi)
+                        continue
+                    o = np.uintp(xl)
+                    b0 = draw_bufs[0]
+                    if row_uniform:
+                        # one colour blended over: the source terms are constants
+                        # (BL.over_constant); two loops, since LLVM does not take the test on
+                        # zx out of one
+                        if zx == 0.0:
+                            # and one depth (a face parallel to the screen): converted once,
+                            # since its conversion per pixel costs more than the blend
+                            z = FR.span_depth(zs, 0.0, 0.0)
+                            if pass_all == 0 and alpha_ones == 0:
+                                # the depth test on, alpha stored (the usual case) as a loop of
+                                # its own: with those two as constants it is 2 of 23 vector
+                                # instructions shorter per 8 pixels (0.30 -> 0.27 ns per pixel)
+                                for i in range(n):
+                                    j = o + np.uintp(i)
+                                    d = colors32[b0, y, j]
+                                    p, depth[y, j] = FR.over_constant_fragment(
+                                        d, z, depth[y, j], np.uint32(0), keep_depth, fd_over, k_rb,
+                                        k_ga, np.uint32(0))
+                                    colors32[b0, y, j] = p
+                                continue
                             for i in range(n):
                                 j = o + np.uintp(i)
                                 d = colors32[b0, y, j]
                                 p, depth[y, j] = FR.over_constant_fragment(
-                                    d, z, depth[y, j], np.uint32(0), keep_depth, fd_over, k_rb,
-                                    k_ga, np.uint32(0))
+                                    d, z, depth[y, j], pass_all, keep_depth, fd_over, k_rb, k_ga,
+                                    alpha_ones)
                                 colors32[b0, y, j] = p
                             continue
                         for i in range(n):
                             j = o + np.uintp(i)
+                            z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
                             d = colors32[b0, y, j]
                             p, depth[y, j] = FR.over_constant_fragment(
                                 d, z, depth[y, j], pass_all, keep_depth, fd_over, k_rb, k_ga,
                                 alpha_ones)
                             colors32[b0, y, j] = p
                         continue
+                    for k in range(blend_k):
+                        cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                    c0, c1, c2, c3 = cs[0], cs[1], cs[2], cs[3]
+                    d0, d1, d2, d3 = pgrad[0, 0], pgrad[1, 0], pgrad[2, 0], pgrad[3, 0]
+                    f0 = cs[4] if fog_on else 0.0
+                    fd = pgrad[4, 0] if fog_on else 0.0
+                    kr, kg, kb, ka = const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3]
                     for i in range(n):
                         j = o + np.uintp(i)
-                        z = FR.span_depth(zs, zx, np.float64(np.int32(i)))
+                        fi = np.float64(np.int32(i))
+                        w = inv_q0 if affine else 1.0 / (qs + qx * fi)
+                        sr, sg, sb, sa = FR.shaded_color(const, kr, kg, kb, ka, c0 + d0 * fi,
+                                                         c1 + d1 * fi, c2 + d2 * fi, c3 + d3 * fi,
+                                                         f0 + fd * fi, w, fog)
+                        z = FR.span_depth(zs, zx, fi)
                         d = colors32[b0, y, j]
-                        p, depth[y, j] = FR.over_constant_fragment(
-                            d, z, depth[y, j], pass_all, keep_depth, fd_over, k_rb, k_ga,
-                            alpha_ones)
-                        colors32[b0, y, j] = p
+                        live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
+                        colors32[b0, y, j] = FR.fused_fragment(d, sr, sg, sb, sa, live, over,
+                                                               force_alpha)
                     continue
-                for k in range(blend_k):
-                    cs[k] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                c0, c1, c2, c3 = cs[0], cs[1], cs[2], cs[3]
-                d0, d1, d2, d3 = pgrad[0, 0], pgrad[1, 0], pgrad[2, 0], pgrad[3, 0]
-                f0 = cs[4] if fog_on else 0.0
-                fd = pgrad[4, 0] if fog_on else 0.0
-                kr, kg, kb, ka = const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3]
-                for i in range(n):
-                    j = o + np.uintp(i)
-                    fi = np.float64(np.int32(i))
-                    w = inv_q0 if affine else 1.0 / (qs + qx * fi)
-                    sr, sg, sb, sa = FR.shaded_color(const, kr, kg, kb, ka, c0 + d0 * fi,
-                                                     c1 + d1 * fi, c2 + d2 * fi, c3 + d3 * fi,
-                                                     f0 + fd * fi, w, fog)
-                    z = FR.span_depth(zs, zx, fi)
-                    d = colors32[b0, y, j]
-                    live, depth[y, j] = FR.fused_depth(z, depth[y, j], pass_all, keep_depth)
-                    colors32[b0, y, j] = FR.fused_fragment(d, sr, sg, sb, sa, live, over,
-                                                           force_alpha)
-                continue
-            for i in range(n):           # int32 conversions vectorise (see fragment.py)
-                zspan[i] = FR.span_depth(zs, zx, np.float64(np.int32(i)))
-                mask[i] = 1
-            if need_planes:
-                # the span's planes: value at its first pixel, d/dx, d/dy (texture LOD)
-                for k in range(K):
-                    planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                    planes[k, 1] = pgrad[k, 0]
-                    planes[k, 2] = pgrad[k, 1]
-                planes[K, 0] = qs
-                planes[K, 1] = qx
-                planes[K, 2] = qy
-            # perspective correction: one division per pixel, or none when 1/w is constant
-            if affine:
-                for i in range(n):
-                    wspan[i] = inv_q0
-            else:
-                for i in range(n):
-                    wspan[i] = 1.0 / (qs + qx * np.float64(np.int32(i)))
-            for k in range(K):
-                if const and k < 4:
-                    continue
-                ps = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                pxk = pgrad[k, 0]
-                if k < 4:
+                for i in range(n):           # int32 conversions vectorise (see fragment.py)
+                    zspan[i] = FR.span_depth(zs, zx, np.float64(np.int32(i)))
+                    mask[i] = 1
+                if need_planes:
+                    # the span's planes: value at its first pixel, d/dx, d/dy (texture LOD)
+                    for k in range(K):
+                        planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                        planes[k, 1] = pgrad[k, 0]
+                        planes[k, 2] = pgrad[k, 1]
+                    planes[K, 0] = qs
+                    planes[K, 1] = qx
+                    planes[K, 2] = qy
+                # perspective correction: one division per pixel, or none when 1/w is constant
+                if affine:
                     for i in range(n):
-                        rgba[k, i] = (ps + pxk * np.float64(np.int32(i))) * wspan[i]
+                        wspan[i] = inv_q0
                 else:
                     for i in range(n):
-                        vspan[k, i] = (ps + pxk * np.float64(np.int32(i))) * wspan[i]
-            FR.shade_span(y, xl, n, zspan, rgba, vspan, planes, mask, cov, False, const,
-                          const_rgba, is_polygon, colors, colors32, depth, stencil,
-                          draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params)
+                        wspan[i] = 1.0 / (qs + qx * np.float64(np.int32(i)))
+                for k in range(K):
+                    if const and k < 4:
+                        continue
+                    ps = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+                    pxk = pgrad[k, 0]
+                    if k < 4:
+                        for i in range(n):
+                            rgba[k, i] = (ps + pxk * np.float64(np.int32(i))) * wspan[i]
+                    else:
+                        for i in range(n):
+                            vspan[k, i] = (ps + pxk * np.float64(np.int32(i))) * wspan[i]
+                FR.shade_span(y, xl, n, zspan, rgba, vspan, planes, mask, cov, False, const,
+                              const_rgba, is_polygon, colors, colors32, depth, stencil,
+                              draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def raster_triangles(band_height, offsets, ids, win, var, back, prims, tflags, tprov,
+def raster_triangles(parts, band_height, win, xy, var, back, prims, tflags, tprov,
                      offset_factor, offset_units, colors, colors32, depth, stencil,
                      draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params):
-    """All bands in parallel; each band's primitives in order."""
-    nbands = offsets.shape[0] - 1
-    for band in prange(nbands):
-        if offsets[band + 1] > offsets[band]:
-            raster_band(band, band_height, offsets, ids, win, var, back, prims, tflags, tprov,
-                        offset_factor, offset_units, colors, colors32, depth, stencil,
-                        draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params)
+    """The parts in parallel; each part's primitives in order."""
+    for part in prange(parts):
+        raster_part(part, parts, band_height, win, xy, var, back, prims, tflags, tprov,
+                    offset_factor, offset_units, colors, colors32, depth, stencil,
+                    draw_bufs, fsi, fsf, stipple, tex_images, tex_desc, tex_params)
 
 
-def band_height(height):
-    """Rows per band: few bands (a primitive crossing into another band is set up again
-    there), but a few per thread so that the threads share the work evenly."""
-    bands = 4 * numba.get_num_threads() if numba.get_num_threads() > 1 else 1
-    return max(BAND_HEIGHT, -(-height // bands))
-
-
-def bin_for(target, win, prims, fsi, margin=0.0):
-    """bin_rows for the target's bands and fsi's scissor box: (offsets, ids)."""
-    H = target[1].shape[1]
-    W = target[1].shape[2]
-    bh = band_height(H)
-    return bin_rows(win, prims, bh, (H + bh - 1) // bh, max(0, int(fsi[F.SCISSOR_X0])),
-                    max(0, int(fsi[F.SCISSOR_Y0])), min(W, int(fsi[F.SCISSOR_X1])),
-                    min(H, int(fsi[F.SCISSOR_Y1])), numba.get_num_threads(), margin)
+def band_height(height, parts):
+    """Rows per band for parts threads: one band for one, else bands of BAND_HEIGHT rows
+    dealt out in turn (a primitive in two bands is set up in each, so they are not too
+    low; many per part, so that the parts share the work evenly)."""
+    return height if parts == 1 else BAND_HEIGHT
 
 
 def draw_triangles(target, win, var, back, prims, tflags, tprov, offset, fsi, fsf, stipple,
-                   tex_args, bins=None):
+                   tex_args):
     """Rasterize triangles (prims (T, 3)) or convex quadrilaterals (prims (T, 4)) given in
     window coordinates into the target framebuffer arrays.
 
-    target: (colors, colors32, depth, stencil, draw_bufs); offset: (factor, units);
-    bins: (offsets, ids) when the caller binned the primitives already (bin_for)."""
+    target: (colors, colors32, depth, stencil, draw_bufs); offset: (factor, units)."""
     if prims.shape[0] == 0:
         return
     colors, colors32, depth, stencil, draw_bufs = target
-    bh = band_height(colors32.shape[1])
-    offsets, ids = bin_for(target, win, prims, fsi) if bins is None else bins
-    if ids.shape[0] == 0:
-        return
-    raster_triangles(bh, offsets, ids, win, var, back, prims, tflags, tprov,
-                     float(offset[0]), float(offset[1]), colors, colors32, depth, stencil,
-                     draw_bufs, fsi, fsf, stipple, *tex_args)
+    H = colors32.shape[1]
+    parts = numba.get_num_threads() if prims.shape[0] >= _PARALLEL_PRIMITIVES else 1
+    parts = max(1, min(parts, (H + BAND_HEIGHT - 1) // BAND_HEIGHT))
+    args = (band_height(H, parts), win, snap_vertices(win), var, back, prims, tflags, tprov,
+            float(offset[0]), float(offset[1]), colors, colors32, depth, stencil, draw_bufs,
+            fsi, fsf, stipple) + tuple(tex_args)
+    if parts == 1:
+        raster_part(0, 1, *args)        # (no parallel region: it costs more than a small draw)
+    else:
+        raster_triangles(parts, *args)
