@@ -61,7 +61,6 @@ def test_triangles_on_bands_draw_as_one_band(gl, monkeypatch, band_height, sciss
         one_band = _draw_triangles(gl, tris, colors, scissor)
         numba.set_num_threads(2)
         monkeypatch.setattr(RT, "BAND_HEIGHT", band_height)
-        monkeypatch.setattr(RT, "_PARALLEL_PRIMITIVES", 1)
         bands = _draw_triangles(gl, tris, colors, scissor)
     finally:
         numba.set_num_threads(threads)

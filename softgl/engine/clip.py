@@ -285,23 +285,40 @@ def clip_segments(clip, eye, var, back, two_sided, segs, planes, codes):
     return out[:no], source[:no], nclip[:nv], neye[:nv], nvar[:nv], nback[:nv if two_sided else 1]
 
 
+PARALLEL_VERTICES = 1 << 15    # fewer: one thread (a parallel region costs more)
+
+
 def window_coordinates(clip, viewport, depth_range):
     """(n, 4) float64: window x, y, z and 1/w (§2.11.1)."""
     x, y, w, h = viewport
     n, f = depth_range
-    return _window_coordinates(np.ascontiguousarray(clip, np.float64), float(x), float(y),
-                               w * 0.5, h * 0.5, (f - n) * 0.5, (f + n) * 0.5)
+    clip = np.ascontiguousarray(clip, np.float64)
+    out = np.empty((clip.shape[0], 4), np.float64)
+    terms = (float(x), float(y), w * 0.5, h * 0.5, (f - n) * 0.5, (f + n) * 0.5)
+    if clip.shape[0] >= PARALLEL_VERTICES:
+        _window_coordinates_parallel(clip, out, *terms)
+    else:
+        _window_coordinates(clip, out, *terms)
+    return out
+
+
+@njit(inline="always", **_JIT)
+def _window_vertex(clip, out, i, x, y, half_w, half_h, half_depth, mid_depth):
+    """The perspective divide and the viewport transform of vertex i."""
+    q = 1.0 / clip[i, 3]
+    out[i, 0] = (clip[i, 0] * q + 1.0) * half_w + x
+    out[i, 1] = (clip[i, 1] * q + 1.0) * half_h + y
+    out[i, 2] = clip[i, 2] * q * half_depth + mid_depth
+    out[i, 3] = q
 
 
 @njit(**_JIT)
-def _window_coordinates(clip, x, y, half_w, half_h, half_depth, mid_depth):
-    """The perspective divide and the viewport transform in one pass over the vertices."""
-    N = clip.shape[0]
-    out = np.empty((N, 4), np.float64)
-    for i in range(N):
-        q = 1.0 / clip[i, 3]
-        out[i, 0] = (clip[i, 0] * q + 1.0) * half_w + x
-        out[i, 1] = (clip[i, 1] * q + 1.0) * half_h + y
-        out[i, 2] = clip[i, 2] * q * half_depth + mid_depth
-        out[i, 3] = q
-    return out
+def _window_coordinates(clip, out, x, y, half_w, half_h, half_depth, mid_depth):
+    for i in range(clip.shape[0]):
+        _window_vertex(clip, out, i, x, y, half_w, half_h, half_depth, mid_depth)
+
+
+@njit(parallel=True, **_JIT)
+def _window_coordinates_parallel(clip, out, x, y, half_w, half_h, half_depth, mid_depth):
+    for i in prange(clip.shape[0]):
+        _window_vertex(clip, out, i, x, y, half_w, half_h, half_depth, mid_depth)

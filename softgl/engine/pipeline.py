@@ -10,7 +10,7 @@
 display lists alike.
 """
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from softgl.GL import constants as C
 from softgl.engine import antialias as AA
@@ -249,6 +249,13 @@ def _fill_triangles(win, tris, src, polygon, provoking, count, ccw_is_front, cul
     polygon mode, one-sided lighting) it is not computed and front is all True."""
     T = tris.shape[0]
     front = np.ones(count, np.bool_)
+    if (T >= 4096 and cull == 0 and mode_front == fill_mode and mode_back == fill_mode
+            and not two_sided):
+        # every triangle filled, and nothing depends on the facing: no compaction, so a
+        # large draw's copy can go in parallel
+        out, flags, prov, poly = _all_triangles(tris, src, polygon, provoking,
+                                                flat_flag if flat else 0)
+        return out, flags, prov, poly, front
     if cull != 0 or mode_front != mode_back or two_sided:
         # (the vertex reads make this half of the pass: 1M triangles, 5 of 10 ms)
         area = np.zeros(count, np.float64)
@@ -285,6 +292,23 @@ def _fill_triangles(win, tris, src, polygon, provoking, count, ccw_is_front, cul
         poly[k] = p
         k += 1
     return out[:k], flags[:k], prov[:k], poly[:k], front
+
+
+@njit(cache=True, error_model="numpy", nogil=True, parallel=True)
+def _all_triangles(tris, src, polygon, provoking, flags_value):
+    """_fill_triangles when every triangle is filled, in one pass parallel over them."""
+    T = tris.shape[0]
+    out = np.empty((T, 3), np.int32)
+    flags = np.full(T, flags_value, np.int32)
+    prov = np.empty(T, np.int32)
+    poly = np.empty(T, np.int64)
+    for t in prange(T):
+        out[t, 0] = tris[t, 0]
+        out[t, 1] = tris[t, 1]
+        out[t, 2] = tris[t, 2]
+        prov[t] = provoking[src[t]]
+        poly[t] = polygon[src[t]]
+    return out, flags, prov, poly
 
 
 def _edge_flags(mode, flags, corners):

@@ -8,7 +8,7 @@ coordinates per enabled unit and the fog coordinate, as the state needs them).
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from softgl.GL import constants as C
 from softgl.engine import lighting
@@ -89,21 +89,42 @@ def _broadcast(a, n):
     return np.broadcast_to(a, (n,) + a.shape[1:]) if a.shape[0] == 1 else a
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+PARALLEL_VERTICES = 1 << 15    # fewer: one thread (a parallel region costs more)
+
+
 def transform(position, modelview, projection):
     """Eye coordinates M p and clip coordinates P M p of every vertex (one pass; NumPy's
     matmul of an (n, 4) array by a 4x4 matrix is many times slower)."""
     n = position.shape[0]
     eye = np.empty((n, 4), np.float64)
     clip = np.empty((n, 4), np.float64)
-    for i in range(n):
-        x, y, z, w = position[i, 0], position[i, 1], position[i, 2], position[i, 3]
-        for r in range(4):
-            eye[i, r] = modelview[r, 0] * x + modelview[r, 1] * y + modelview[r, 2] * z + modelview[r, 3] * w
-        ex, ey, ez, ew = eye[i, 0], eye[i, 1], eye[i, 2], eye[i, 3]
-        for r in range(4):
-            clip[i, r] = projection[r, 0] * ex + projection[r, 1] * ey + projection[r, 2] * ez + projection[r, 3] * ew
+    if n >= PARALLEL_VERTICES:
+        _transform_parallel(position, modelview, projection, eye, clip)
+    else:
+        _transform(position, modelview, projection, eye, clip)
     return eye, clip
+
+
+@njit(inline="always", cache=True, error_model="numpy", nogil=True)
+def _transform_vertex(position, modelview, projection, eye, clip, i):
+    x, y, z, w = position[i, 0], position[i, 1], position[i, 2], position[i, 3]
+    for r in range(4):
+        eye[i, r] = modelview[r, 0] * x + modelview[r, 1] * y + modelview[r, 2] * z + modelview[r, 3] * w
+    ex, ey, ez, ew = eye[i, 0], eye[i, 1], eye[i, 2], eye[i, 3]
+    for r in range(4):
+        clip[i, r] = projection[r, 0] * ex + projection[r, 1] * ey + projection[r, 2] * ez + projection[r, 3] * ew
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _transform(position, modelview, projection, eye, clip):
+    for i in range(position.shape[0]):
+        _transform_vertex(position, modelview, projection, eye, clip, i)
+
+
+@njit(cache=True, error_model="numpy", nogil=True, parallel=True)
+def _transform_parallel(position, modelview, projection, eye, clip):
+    for i in prange(position.shape[0]):
+        _transform_vertex(position, modelview, projection, eye, clip, i)
 
 
 def process(ctx, batch):

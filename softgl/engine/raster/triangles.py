@@ -34,7 +34,6 @@ SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 HALF = SUBPIXEL // 2
 BAND_HEIGHT = 32                        # rows per band on several threads
-_PARALLEL_PRIMITIVES = 1024            # fewer primitives: one thread
 SMALL_COLUMNS = 8                       # narrower bounding boxes: edge functions per pixel
 DEPTH_UNIT = 1.0 / (1 << DEPTH_BITS)    # r of glPolygonOffset: the depth buffer's resolution
 
@@ -604,12 +603,11 @@ def draw_triangles(target, win, var, back, prims, tflags, tprov, offset, fsi, fs
         return
     colors, colors32, depth, stencil, draw_bufs = target
     H = colors32.shape[1]
-    parts = numba.get_num_threads() if prims.shape[0] >= _PARALLEL_PRIMITIVES else 1
-    parts = max(1, min(parts, (H + BAND_HEIGHT - 1) // BAND_HEIGHT))
+    parts = max(1, min(numba.get_num_threads(), (H + BAND_HEIGHT - 1) // BAND_HEIGHT))
     args = (band_height(H, parts), win, snap_vertices(win), var, back, prims, tflags, tprov,
             float(offset[0]), float(offset[1]), colors, colors32, depth, stencil, draw_bufs,
             fsi, fsf, stipple) + tuple(tex_args)
     if parts == 1:
-        raster_part(0, 1, *args)        # (no parallel region: it costs more than a small draw)
+        raster_part(0, 1, *args)        # (one thread: no parallel region)
     else:
         raster_triangles(parts, *args)
