@@ -17,7 +17,7 @@ def test_snap_vertices():
                     [5e6, 1.0, 0, 1], [1.0, -5e6, 0, 1], [4e6, -4e6, 0, 1]])
     expected = [[0, 0], [384, -576], [1, 1023], [0, 0]] + [[RT.INVALID] * 2] * 4 \
         + [[1024000000, -1024000000]]
-    for n in (1, RT._PARALLEL_SNAP):                  # the serial and the parallel pass
+    for n in (1, RT.PARALLEL_ITEMS):                  # the serial and the parallel pass
         big = np.repeat(win, n, axis=0)
         xy = RT.snap_vertices(big)
         assert xy.dtype == np.int32

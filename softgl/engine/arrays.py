@@ -10,9 +10,10 @@ Table 2.9; positions and texture coordinates are taken as they are.
 import ctypes
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from softgl.GL import constants as C
+from softgl.engine.parallel import PARALLEL_ITEMS
 from softgl.engine.pixels import as_bytes
 from softgl.engine.vertex import VertexBatch
 
@@ -151,19 +152,36 @@ def read_batch(ctx, first, count):
     return VertexBatch(pos, color, normal, tex, sec, fog, edge)
 
 
-@njit(cache=True, nogil=True)
 def homogeneous(v):
     """(n, 4) float64 positions from (n, 2..4) coordinates: z = 0 and w = 1 where not
     given (one compiled pass: NumPy's converting column assignments took three times as
-    long)."""
-    n, size = v.shape
-    pos = np.empty((n, 4), np.float64)
-    for i in range(n):
-        pos[i, 2] = 0.0
-        pos[i, 3] = 1.0
-        for c in range(size):
-            pos[i, c] = v[i, c]
+    long; parallel for many vertices)."""
+    pos = np.empty((v.shape[0], 4), np.float64)
+    if v.shape[0] >= PARALLEL_ITEMS:
+        _homogeneous_parallel(v, pos)
+    else:
+        _homogeneous(v, pos)
     return pos
+
+
+@njit(inline="always", cache=True, nogil=True)
+def _homogeneous_vertex(v, pos, i):
+    pos[i, 2] = 0.0
+    pos[i, 3] = 1.0
+    for c in range(v.shape[1]):
+        pos[i, c] = v[i, c]
+
+
+@njit(cache=True, nogil=True)
+def _homogeneous(v, pos):
+    for i in range(v.shape[0]):
+        _homogeneous_vertex(v, pos, i)
+
+
+@njit(cache=True, nogil=True, parallel=True)
+def _homogeneous_parallel(v, pos):
+    for i in prange(v.shape[0]):
+        _homogeneous_vertex(v, pos, i)
 
 
 @njit(cache=True, nogil=True)

@@ -13,6 +13,8 @@ Primitives entirely inside pass through untouched; only those crossing a plane p
 import numpy as np
 from numba import njit, prange
 
+from softgl.engine.parallel import PARALLEL_ITEMS
+
 W_EPSILON = 1e-30
 MAX_PLANES = 7 + 6          # the view volume, the w guard and six client planes
 
@@ -171,6 +173,42 @@ def clip_loops(clip, eye, var, back, two_sided, loops, starts, planes, codes):
             nback[:nv if two_sided else 1])
 
 
+@njit(inline="always", **_JIT)
+def _triangle_state(tris, codes, state, t):
+    """Triangle t inside (1), to be clipped (2) or outside one plane (0), by outcodes."""
+    ca, cb, cc = codes[tris[t, 0]], codes[tris[t, 1]], codes[tris[t, 2]]
+    s = 0
+    if (ca | cb | cc) == 0:
+        s = 1
+    elif (ca & cb & cc) == 0:
+        s = 2
+    state[t] = s
+    return s
+
+
+@njit(**_JIT)
+def _classify(tris, codes, state):
+    """Every triangle's state (_triangle_state); (how many inside, how many to clip)."""
+    keep = 0
+    nclipped = 0
+    for t in range(tris.shape[0]):
+        s = _triangle_state(tris, codes, state, t)
+        keep += 1 if s == 1 else 0
+        nclipped += 1 if s == 2 else 0
+    return keep, nclipped
+
+
+@njit(parallel=True, **_JIT)
+def _classify_parallel(tris, codes, state):
+    keep = 0
+    nclipped = 0
+    for t in prange(tris.shape[0]):
+        s = _triangle_state(tris, codes, state, t)
+        keep += 1 if s == 1 else 0
+        nclipped += 1 if s == 2 else 0
+    return keep, nclipped
+
+
 @njit(**_JIT)
 def clip_polygons(clip, eye, var, back, two_sided, tris, planes, codes):
     """Clip triangles against the view volume and the user clip planes (planes).
@@ -180,17 +218,11 @@ def clip_polygons(clip, eye, var, back, two_sided, tris, planes, codes):
     N = clip.shape[0]
     T = tris.shape[0]
     m = 7 + planes.shape[0]
-    nclipped = 0
-    keep = 0
-    state = np.zeros(T, np.int8)        # 0 reject, 1 inside, 2 clip
-    for t in range(T):
-        ca, cb, cc = codes[tris[t, 0]], codes[tris[t, 1]], codes[tris[t, 2]]
-        if (ca | cb | cc) == 0:
-            state[t] = 1
-            keep += 1
-        elif (ca & cb & cc) == 0:
-            state[t] = 2
-            nclipped += 1
+    state = np.empty(T, np.int8)        # 0 reject, 1 inside, 2 clip
+    if T >= PARALLEL_ITEMS:
+        keep, nclipped = _classify_parallel(tris, codes, state)
+    else:
+        keep, nclipped = _classify(tris, codes, state)
     cap_v = nclipped * 2 * m + 1
     nclip = np.empty((cap_v, 4), np.float64)
     neye = np.empty((cap_v, 4), np.float64)
@@ -285,9 +317,6 @@ def clip_segments(clip, eye, var, back, two_sided, segs, planes, codes):
     return out[:no], source[:no], nclip[:nv], neye[:nv], nvar[:nv], nback[:nv if two_sided else 1]
 
 
-PARALLEL_VERTICES = 1 << 15    # fewer: one thread (a parallel region costs more)
-
-
 def window_coordinates(clip, viewport, depth_range):
     """(n, 4) float64: window x, y, z and 1/w (§2.11.1)."""
     x, y, w, h = viewport
@@ -295,7 +324,7 @@ def window_coordinates(clip, viewport, depth_range):
     clip = np.ascontiguousarray(clip, np.float64)
     out = np.empty((clip.shape[0], 4), np.float64)
     terms = (float(x), float(y), w * 0.5, h * 0.5, (f - n) * 0.5, (f + n) * 0.5)
-    if clip.shape[0] >= PARALLEL_VERTICES:
+    if clip.shape[0] >= PARALLEL_ITEMS:
         _window_coordinates_parallel(clip, out, *terms)
     else:
         _window_coordinates(clip, out, *terms)

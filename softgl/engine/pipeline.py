@@ -22,6 +22,7 @@ from softgl.engine import inspector
 from softgl.engine import queries
 from softgl.engine import selection
 from softgl.engine import texture_units
+from softgl.engine.parallel import PARALLEL_ITEMS
 from softgl.engine import vertex
 from softgl.engine.raster import line_setup as LS
 from softgl.engine.raster import points as RP
@@ -249,7 +250,7 @@ def _fill_triangles(win, tris, src, polygon, provoking, count, ccw_is_front, cul
     polygon mode, one-sided lighting) it is not computed and front is all True."""
     T = tris.shape[0]
     front = np.ones(count, np.bool_)
-    if (T >= 4096 and cull == 0 and mode_front == fill_mode and mode_back == fill_mode
+    if (T >= PARALLEL_ITEMS and cull == 0 and mode_front == fill_mode and mode_back == fill_mode
             and not two_sided):
         # every triangle filled, and nothing depends on the facing: no compaction, so a
         # large draw's copy can go in parallel

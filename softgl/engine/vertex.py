@@ -12,6 +12,7 @@ from numba import njit, prange
 
 from softgl.GL import constants as C
 from softgl.engine import lighting
+from softgl.engine.parallel import PARALLEL_ITEMS
 from softgl.engine import phong as phong_shading
 from softgl.engine import texgen
 
@@ -89,16 +90,13 @@ def _broadcast(a, n):
     return np.broadcast_to(a, (n,) + a.shape[1:]) if a.shape[0] == 1 else a
 
 
-PARALLEL_VERTICES = 1 << 15    # fewer: one thread (a parallel region costs more)
-
-
 def transform(position, modelview, projection):
     """Eye coordinates M p and clip coordinates P M p of every vertex (one pass; NumPy's
     matmul of an (n, 4) array by a 4x4 matrix is many times slower)."""
     n = position.shape[0]
     eye = np.empty((n, 4), np.float64)
     clip = np.empty((n, 4), np.float64)
-    if n >= PARALLEL_VERTICES:
+    if n >= PARALLEL_ITEMS:
         _transform_parallel(position, modelview, projection, eye, clip)
     else:
         _transform(position, modelview, projection, eye, clip)

@@ -29,6 +29,7 @@ from softgl.engine import fragment_state as F
 from softgl.engine import fragment_tests as T
 from softgl.engine import inspector as INS
 from softgl.engine.framebuffer import DEPTH_BITS
+from softgl.engine.parallel import PARALLEL_ITEMS
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
@@ -57,12 +58,11 @@ def snap(v):
 # primitives that miss the window; it and a NaN or infinite one become INVALID.
 COORD_LIMIT = 1 << 22
 INVALID = -(1 << 31)
-_PARALLEL_SNAP = 1 << 15        # fewer vertices: one thread (a parallel region costs more)
 
 
 def snap_vertices(win):
     """(n, 2) int32: each vertex's window x and y in 1/SUBPIXEL pixel, or INVALID."""
-    if win.shape[0] >= _PARALLEL_SNAP:
+    if win.shape[0] >= PARALLEL_ITEMS:
         return _snap_vertices_parallel(win)
     return _snap_vertices(win)
 
