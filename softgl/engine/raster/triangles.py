@@ -52,8 +52,8 @@ def snap(v):
 
 
 # Window coordinates as snapped integers, once per vertex (a vertex of a mesh is shared by
-# about six triangles, and int32 pairs are a quarter of the float64 rows the binning and
-# set-up would gather).  Clipping keeps a vertex within its viewport, which is at most
+# about six triangles, and int32 pairs are a quarter of the float64 rows that every part's
+# reading of every primitive would gather).  Clipping keeps a vertex within its viewport, which is at most
 # 16384 pixels wide, so a vertex further than COORD_LIMIT from the origin belongs only to
 # primitives that miss the window; it and a NaN or infinite one become INVALID.
 COORD_LIMIT = 1 << 22
