@@ -107,10 +107,12 @@ def transform(position, modelview, projection):
 def _transform_vertex(position, modelview, projection, eye, clip, i):
     x, y, z, w = position[i, 0], position[i, 1], position[i, 2], position[i, 3]
     for r in range(4):
-        eye[i, r] = modelview[r, 0] * x + modelview[r, 1] * y + modelview[r, 2] * z + modelview[r, 3] * w
+        eye[i, r] = (modelview[r, 0] * x + modelview[r, 1] * y + modelview[r, 2] * z
+                     + modelview[r, 3] * w)
     ex, ey, ez, ew = eye[i, 0], eye[i, 1], eye[i, 2], eye[i, 3]
     for r in range(4):
-        clip[i, r] = projection[r, 0] * ex + projection[r, 1] * ey + projection[r, 2] * ez + projection[r, 3] * ew
+        clip[i, r] = (projection[r, 0] * ex + projection[r, 1] * ey + projection[r, 2] * ez
+                      + projection[r, 3] * ew)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)

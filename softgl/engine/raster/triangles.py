@@ -52,10 +52,10 @@ def snap(v):
 
 
 # Window coordinates as snapped integers, once per vertex (a vertex of a mesh is shared by
-# about six triangles, and int32 pairs are a quarter of the float64 rows that every part's
-# reading of every primitive would gather).  Clipping keeps a vertex within its viewport, which is at most
-# 16384 pixels wide, so a vertex further than COORD_LIMIT from the origin belongs only to
-# primitives that miss the window; it and a NaN or infinite one become INVALID.
+# about six triangles, and int32 pairs are a quarter of the float64 rows that every part
+# would gather for every primitive).  Clipping keeps a vertex within its viewport, which is
+# at most 16384 pixels wide, so a vertex further than COORD_LIMIT from the origin belongs
+# only to primitives that miss the window; it and a NaN or infinite one become INVALID.
 COORD_LIMIT = 1 << 22
 INVALID = -(1 << 31)
 
@@ -161,9 +161,10 @@ def raster_part(part, parts, band_height, win, xy, var, back, prims, tflags, tpr
                 fsi, fsf, stipple, tex_images, tex_desc, tex_params):
     """Rasterize, in order, every primitive's rows that lie in this part's bands: the
     bands are band_height rows high, and band b belongs to part b % parts.  Each part
-    reads every primitive (a few instructions for one that is not its own), which costs
-    less than sorting them into bands beforehand, and every pixel is drawn by one part
-    in submission order."""
+    reads every primitive, and every pixel is drawn by one part in submission order.
+    (Passing over a primitive not its own costs a part about 10 ns; sorting the
+    primitives into bands beforehand cost more: 1M triangles, 9 ms on 2 threads, plus
+    the reads through the lists.)"""
     K = var.shape[1]
     W = colors32.shape[2]
     NV = prims.shape[1]
@@ -385,7 +386,7 @@ def raster_part(part, parts, band_height, win, xy, var, back, prims, tflags, tpr
                     dx2 = (X[2] - X[0]) / SUBPIXEL
                     dy2 = (Y[2] - Y[0]) / SUBPIXEL
                     det = dx1 * dy2 - dx2 * dy1
-                    if det == 0.0:                           # a quad whose first three are collinear
+                    if det == 0.0:          # a quad whose first three are collinear
                         i2 = vi[3]
                         dx2 = (X[3] - X[0]) / SUBPIXEL
                         dy2 = (Y[3] - Y[0]) / SUBPIXEL
@@ -432,7 +433,8 @@ def raster_part(part, parts, band_height, win, xy, var, back, prims, tflags, tpr
                 ey = y + 0.5 - fy0
                 zs = z0 + zx * ex + zy * ey
                 if fast:
-                    FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth, draw_bufs, fsi)
+                    FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth,
+                                           draw_bufs, fsi)
                     continue
                 qs = q0 + qx * ex + qy * ey
                 if smooth_fast:
@@ -475,7 +477,8 @@ def raster_part(part, parts, band_height, win, xy, var, back, prims, tflags, tpr
                         # this span's one colour
                         packed, fd_over, k_rb, k_ga = FR.one_color_terms(
                             const_rgba[0], const_rgba[1], const_rgba[2], const_rgba[3],
-                            pbase[4] + pgrad[4, 0] * ex + pgrad[4, 1] * ey, inv_q0, fog, force_alpha)
+                            pbase[4] + pgrad[4, 0] * ex + pgrad[4, 1] * ey, inv_q0, fog,
+                            force_alpha)
                     if row_uniform and not over:
                         # one colour written: the flat fill's span
                         FR.shade_constant_span(y, xl, n, zs, zx, packed, colors32, depth,
