@@ -720,13 +720,7 @@ def smooth_triangle_band(band, offsets, ids, win, var, back, tris, tflags, tprov
             for i in range(n):
                 zspan[i] = FR.span_depth(zs, zx, i)
             qs = q0 + qx * ex + qy * ey
-            for k in range(K):
-                planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                planes[k, 1] = pgrad[k, 0]
-                planes[k, 2] = pgrad[k, 1]
-            planes[K, 0] = qs
-            planes[K, 1] = qx
-            planes[K, 2] = qy
+            RT.span_planes(planes, pbase, pgrad, ex, ey, qs, qx, qy)
             for k in range(K):
                 if const and k < 4:
                     continue

@@ -141,6 +141,21 @@ def attribute_planes(var, back, i0, i1, i2, q0, q1, q2, dx1, dy1, dx2, dy2, inv_
 
 
 @njit(inline="always", **_JIT)
+def span_planes(planes, pbase, pgrad, ex, ey, qs, qx, qy):
+    """A span's planes for the fragment stage (texture LOD): per varying k of pbase / pgrad
+    the value at the span's first pixel (offset ex, ey from the base vertex), d/dx and
+    d/dy; then 1/w's (qs, qx, qy) in the last row."""
+    K = planes.shape[0] - 1
+    for k in range(K):
+        planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
+        planes[k, 1] = pgrad[k, 0]
+        planes[k, 2] = pgrad[k, 1]
+    planes[K, 0] = qs
+    planes[K, 1] = qx
+    planes[K, 2] = qy
+
+
+@njit(inline="always", **_JIT)
 def _floor_div(n, d):
     """floor(n / d) and the remainder for d > 0, by a float division corrected to be exact
     (an integer division costs several times more, and setup runs once per primitive)."""
@@ -547,14 +562,7 @@ def raster_part(part, parts, band_height, win, xy, var, back, prims, tflags, tpr
                     zspan[i] = FR.span_depth(zs, zx, np.float64(np.int32(i)))
                     mask[i] = 1
                 if need_planes:
-                    # the span's planes: value at its first pixel, d/dx, d/dy (texture LOD)
-                    for k in range(K):
-                        planes[k, 0] = pbase[k] + pgrad[k, 0] * ex + pgrad[k, 1] * ey
-                        planes[k, 1] = pgrad[k, 0]
-                        planes[k, 2] = pgrad[k, 1]
-                    planes[K, 0] = qs
-                    planes[K, 1] = qx
-                    planes[K, 2] = qy
+                    span_planes(planes, pbase, pgrad, ex, ey, qs, qx, qy)
                 # perspective correction: one division per pixel, or none when 1/w is constant
                 if affine:
                     for i in range(n):
